@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(vochart VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(VOCHART_WERROR "Treat warnings as errors" OFF)
+option(VOCHART_WITH_OSMESA "Build the offscreen OpenGL space-time view" ON)
+option(VOCHART_BUILD_TESTS "Build the Catch2 tests" ON)
+option(VOCHART_BUILD_BENCH "Build the Google Benchmark target" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+
+# Shared warning flags for every target of ours.
+add_library(vochart_warnings INTERFACE)
+target_compile_options(vochart_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion $<$<BOOL:${VOCHART_WERROR}>:-Werror>)
+
+add_subdirectory(src)
+
+if(VOCHART_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(VOCHART_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()

@@ -1,0 +1,62 @@
+#pragma once
+// Sets of courses on the circle [0, 360) as unions of closed arcs (MODEL.md §4 steps 3–5).
+
+#include <optional>
+#include <vector>
+
+namespace vochart {
+
+/// A closed arc of courses: from `from_deg` clockwise through `width_deg` degrees.
+/// A width of 360 is the whole circle; a width of 0 a single course.
+struct CourseArc {
+  double from_deg = 0.0;   ///< in [0, 360)
+  double width_deg = 0.0;  ///< in [0, 360]
+
+  /// The clockwise end, in [0, 360).
+  double to_deg() const;
+  /// Whether the course lies on the arc (ends included).
+  bool contains(double course_deg) const;
+  bool operator==(const CourseArc&) const = default;
+};
+
+/// A union of closed arcs, kept normalised: disjoint, not touching, sorted by start; an arc that
+/// crosses 360 is one arc; the whole circle is the single arc {0, 360}.
+class CourseSet {
+ public:
+  CourseSet() = default;
+  static CourseSet full();
+  /// The closed arc from `from_deg` clockwise to `to_deg` (any real numbers; wrapped).
+  /// from == to gives one course; pass width 360 via full() for the circle.
+  static CourseSet arc(double from_deg, double to_deg);
+  static CourseSet from_arcs(const std::vector<CourseArc>& arcs);
+
+  const std::vector<CourseArc>& arcs() const { return arcs_; }
+  bool empty() const { return arcs_.empty(); }
+  bool is_full() const;
+  bool contains(double course_deg) const;
+  /// Total angular measure in degrees, in [0, 360].
+  double measure_deg() const;
+
+  CourseSet united(const CourseSet& other) const;
+  /// The closure of the complement: the complement of a union of closed arcs is open, and its
+  /// closure shares the boundary courses with this set (MODEL.md §4: why a margin is needed).
+  CourseSet complement() const;
+  /// Every arc widened by `margin_deg` on both sides (margin ≥ 0).
+  CourseSet expanded(double margin_deg) const;
+
+  bool operator==(const CourseSet&) const = default;
+
+ private:
+  explicit CourseSet(std::vector<CourseArc> arcs) : arcs_(std::move(arcs)) {}
+  static CourseSet normalised(std::vector<CourseArc> arcs);
+  std::vector<CourseArc> arcs_;
+};
+
+/// The course nearest `reference_deg` that keeps at least `margin_deg` from every forbidden arc:
+/// the reference itself when it is that far out already, else the nearer end of the widened
+/// forbidden arc holding it; an exact tie goes to starboard (the larger course). Empty when the
+/// widened forbidden set is the whole circle.
+std::optional<double> nearest_admissible(const CourseSet& forbidden, double reference_deg,
+                                         double margin_deg);
+
+}  // namespace vochart

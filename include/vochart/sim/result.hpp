@@ -1,0 +1,93 @@
+#pragma once
+// What a run records: the state and decision at every control instant, so that a renderer can
+// draw any instant later without re-running the physics, plus the events derived from them.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vochart/avoidance/decision.hpp"
+#include "vochart/model/ship_model.hpp"
+#include "vochart/sim/scenario.hpp"
+
+namespace vochart {
+
+struct TargetState {
+  Eigen::Vector2d position_m;
+  Eigen::Vector2d velocity_mps;
+  double course_deg = 0.0;  ///< course sailed (nominal plus held noise)
+};
+
+/// The world at one control instant, before the instant's rudder demand takes effect.
+struct Instant {
+  double t_s = 0.0;
+  OwnShipState own;
+  double demanded_rudder_deg = 0.0;
+  std::vector<TargetState> targets;
+  Decision decision;
+};
+
+enum class EventKind {
+  ManoeuvreStart,
+  ManoeuvreEnd,
+  ActionFor,  ///< a target starts to bind the demanded course (its widened arc holds ψ)
+  ConflictStart,
+  ConflictEnd,
+  Cpa,
+  ViolationStart,
+  ViolationEnd,
+  NoAdmissibleStart,
+  NoAdmissibleEnd,
+};
+
+/// snake_case name used in events.json.
+const char* event_kind_name(EventKind kind);
+
+struct Event {
+  double t_s = 0.0;
+  EventKind kind = EventKind::ManoeuvreStart;
+  std::optional<std::size_t> target;  ///< index into Scenario::targets
+  double value = 0.0;                 ///< kind-specific: course (manoeuvre), distance (CPA)
+};
+
+/// A debounced span of acting instants (|ψd − ψ| above the tolerance).
+struct ManoeuvreEpisode {
+  double start_s = 0.0;
+  double end_s = 0.0;
+  double course_start_deg = 0.0;
+  double course_end_deg = 0.0;
+  int turn = 0;                        ///< +1 starboard, −1 port, at the start
+  std::vector<std::size_t> causes;     ///< targets whose widened arcs held the course at the start
+};
+
+struct TargetOutcome {
+  double min_distance_m = 0.0;    ///< over every integration step
+  double t_min_distance_s = 0.0;
+  bool violated = false;          ///< the distance fell below R
+  std::optional<double> cpa_time_s;      ///< first passage of TCPA through zero
+  std::optional<double> cpa_distance_m;
+};
+
+struct KeyFrame {
+  char label = 'a';
+  double t_s = 0.0;
+  std::size_t instant = 0;  ///< index into SimResult::instants
+  std::string reason;       ///< why this instant (automatic) or "explicit"
+};
+
+struct SimResult {
+  Scenario scenario;
+  std::vector<Instant> instants;   ///< every control instant, t = k·Δc, k = 0..duration/Δc
+  std::vector<Event> events;       ///< sorted by time
+  std::vector<ManoeuvreEpisode> manoeuvres;
+  std::vector<TargetOutcome> outcomes;  ///< per target
+  std::vector<KeyFrame> keyframes;
+
+  /// Index of the control instant nearest t (clamped to the run).
+  std::size_t instant_at(double t_s) const;
+  /// Whether any target's circle was entered or an empty admissible set occurred.
+  bool any_violation() const;
+};
+
+}  // namespace vochart

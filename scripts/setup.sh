@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs the Debian packages vochart needs to build, test and run. Idempotent: when every package
+# is already installed it only checks (well under a second) and touches nothing.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config
+  libeigen3-dev          # vectors and small matrices in the simulation core
+  libyaml-cpp-dev        # scenario files
+  libfmt-dev             # deterministic number formatting (CSV, messages)
+  libcli11-dev           # command line
+  nlohmann-json3-dev     # events.json / summary.json
+  libcairo2-dev          # PNG/SVG/PDF charts
+  libdeflate-dev         # fast PNG compression
+  libosmesa6-dev         # offscreen OpenGL space-time view
+  libkainjow-mustache-dev # HTML report templates
+  fonts-dejavu-core      # the one font every chart uses
+  catch2                 # unit tests
+  libbenchmark-dev       # benchmarks
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+echo "setup: installing ${missing[*]}" >&2
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

@@ -1,0 +1,80 @@
+#include "vochart/avoidance/decision.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "vochart/core/angles.hpp"
+#include "vochart/geometry/velocity_obstacle.hpp"
+
+namespace vochart {
+
+namespace {
+
+// Fallback when no course is admissible (MODEL.md §4 edge cases): the course, sampled every
+// half degree, that maximises the smallest future miss distance over the considered targets;
+// ties go to the course nearest the current one.
+double max_min_miss_course(const OwnView& own, std::span<const TargetView> targets,
+                           const std::vector<TargetAssessment>& assessed) {
+  double best_course = own.course_deg;
+  double best_miss = -1.0;
+  double best_turn = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 720; ++i) {
+    const double course = wrap_360(own.course_deg + 0.5 * (i % 2 == 0 ? i / 2 : -(i + 1) / 2));
+    const Eigen::Vector2d own_velocity = velocity_vector(own.speed_mps, course);
+    double least = std::numeric_limits<double>::infinity();
+    for (std::size_t t = 0; t < targets.size(); ++t) {
+      if (!assessed[t].considered) continue;
+      const Eigen::Vector2d p = targets[t].position_m - own.position_m;
+      const ClosestApproach cpa = closest_approach(p, own_velocity - targets[t].velocity_mps);
+      least = std::min(least, cpa.defined && cpa.tcpa_s > 0.0 ? cpa.dcpa_m : p.norm());
+    }
+    const double turn = std::abs(wrap_180(course - own.course_deg));
+    if (least > best_miss || (least == best_miss && turn < best_turn)) {
+      best_miss = least;
+      best_course = course;
+      best_turn = turn;
+    }
+  }
+  return best_course;
+}
+
+}  // namespace
+
+bool Decision::acting(double tolerance_deg) const {
+  return std::abs(wrap_180(demanded_course_deg - course_deg)) > tolerance_deg;
+}
+
+Decision decide(const AvoidanceSettings& settings, const OwnView& own,
+                std::span<const TargetView> targets) {
+  Decision decision;
+  decision.course_deg = wrap_360(own.course_deg);
+  ObstacleOptions options;
+  if (settings.tcpa_horizon_s) options.time_horizon_s = *settings.tcpa_horizon_s;
+  const Eigen::Vector2d own_velocity = velocity_vector(own.speed_mps, own.course_deg);
+
+  for (const TargetView& target : targets) {
+    const Obstacle obstacle{target.position_m - own.position_m, target.velocity_mps, target.radius_m};
+    const CollidingCourses colliding = colliding_courses(obstacle, own.speed_mps, options);
+    TargetAssessment a;
+    a.colliding = colliding.courses;
+    a.inside_radius = colliding.inside_radius;
+    a.coincident = colliding.coincident;
+    a.range_m = obstacle.relative_position_m.norm();
+    a.bearing_deg = bearing_deg(obstacle.relative_position_m);
+    a.considered = !settings.action_range_m || a.range_m <= *settings.action_range_m;
+    a.conflict = a.colliding.contains(decision.course_deg);
+    a.cpa = closest_approach(obstacle.relative_position_m, own_velocity - target.velocity_mps);
+    if (a.considered) decision.forbidden = decision.forbidden.united(a.colliding);
+    decision.targets.push_back(std::move(a));
+  }
+
+  decision.admissible = decision.forbidden.expanded(settings.margin_deg).complement();
+  const std::optional<double> nearest =
+      nearest_admissible(decision.forbidden, decision.course_deg, settings.margin_deg);
+  decision.admissible_empty = !nearest.has_value();
+  decision.demanded_course_deg =
+      nearest ? *nearest : max_min_miss_course(own, targets, decision.targets);
+  return decision;
+}
+
+}  // namespace vochart

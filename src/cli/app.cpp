@@ -1,0 +1,74 @@
+#include "cli/app.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "cli/simulate_command.hpp"
+#include "vochart/core/check.hpp"
+#include "vochart/core/errors.hpp"
+
+namespace vochart::cli {
+
+namespace {
+
+int validate(const std::vector<std::string>& files) {
+  for (const LoadedScenario& s : load_inputs(files)) {
+    std::cout << s.origin << ": ok (" << s.scenario.name << ", " << s.scenario.targets.size()
+              << " targets)\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+int run(int argc, char** argv) {
+  CLI::App app{"vochart: velocity-obstacle ship encounters as ECDIS-like figures and reports.\n"
+               "With no arguments: simulate the paper's scenarios (embedded) into output/."};
+  app.set_version_flag("--version", std::string("vochart ") + tool_version());
+  app.require_subcommand(0, 1);
+
+  std::vector<std::string> files;
+  SimulateOptions sim;
+  std::uint64_t seed = 0;
+  auto* simulate = app.add_subcommand("simulate", "Run scenarios; write trajectory.csv, events.json, summary.json");
+  simulate->add_option("scenarios", files, "Scenario files or folders of *.yaml")->required();
+  simulate->add_option("-o,--output", sim.output_dir, "Output folder (default: output)");
+  simulate->add_option("--seed", seed, "Seed for the target course noise, overriding the scenarios'");
+  simulate->add_flag("--check", sim.check, "Exit 1 when any distance fell below a safety radius");
+
+  std::vector<std::string> validate_files;
+  auto* validate_cmd = app.add_subcommand("validate", "Check scenario files; print one line per error");
+  validate_cmd->add_option("scenarios", validate_files, "Scenario files or folders")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "vochart: error: " << e.what() << " (see vochart --help)\n";
+    return kExitUsage;
+  }
+
+  try {
+    if (simulate->parsed()) {
+      if (simulate->count("--seed") > 0) sim.seed = seed;
+      return run_simulate(load_inputs(files), sim);
+    }
+    if (validate_cmd->parsed()) return validate(validate_files);
+    return run_simulate(load_embedded(), SimulateOptions{});
+  } catch (const InputError& e) {
+    std::cerr << "vochart: error: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const PreconditionError& e) {
+    std::cerr << "vochart: internal error: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "vochart: error: " << e.what() << "\n";
+    return kExitUsage;
+  }
+}
+
+}  // namespace vochart::cli

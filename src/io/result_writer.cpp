@@ -1,0 +1,218 @@
+#include "vochart/io/result_writer.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "vochart/core/errors.hpp"
+
+namespace vochart::io {
+
+namespace {
+
+using nlohmann::ordered_json;
+
+// Rounds to `decimals` places so JSON shows the same digits everywhere; -0 becomes 0.
+double rounded(double x, int decimals = 3) {
+  const double scale = std::pow(10.0, decimals);
+  const double r = std::round(x * scale) / scale;
+  return r == 0.0 ? 0.0 : r;
+}
+
+ordered_json optional_number(const std::optional<double>& x) {
+  return x ? ordered_json(rounded(*x)) : ordered_json(nullptr);
+}
+
+// A CSV column stem from a ship name: letters, digits, '-' and '_' only.
+std::string column_stem(const std::string& name) {
+  std::string out;
+  for (char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '-' || c == '_';
+    out += ok ? c : '_';
+  }
+  return out;
+}
+
+std::string number(double x, int decimals) {
+  const double r = rounded(x, decimals);
+  return fmt::format("{:.{}f}", r, decimals);
+}
+
+ordered_json scenario_parameters(const Scenario& s) {
+  const AvoidanceSettings& a = s.avoidance;
+  const ShipDynamics& d = s.own_model.dynamics;
+  ordered_json targets = ordered_json::array();
+  for (const TargetSpec& t : s.targets) {
+    targets.push_back({{"name", t.name}, {"kind", t.is_static ? "static" : "ship"},
+                       {"x_m", rounded(t.position_m.x())}, {"y_m", rounded(t.position_m.y())},
+                       {"course_deg", rounded(t.course_deg)}, {"speed_mps", rounded(t.speed_mps)},
+                       {"radius_m", rounded(t.radius_m)}});
+  }
+  return {
+      {"duration_s", rounded(s.duration_s)},
+      {"integration_step_s", rounded(s.step_s, 6)},
+      {"control_period_s", rounded(s.control_period_s, 6)},
+      {"output_interval_s", rounded(s.output_interval_s, 6)},
+      {"episode_gap_s", rounded(s.episode_gap_s)},
+      {"noise", {{"course_mean_deg", rounded(s.noise.mean_deg, 6)},
+                 {"course_std_deg", rounded(s.noise.stddev_deg, 6)}}},
+      {"avoidance", {{"policy", "nearest-current"},
+                     {"margin_deg", rounded(a.margin_deg, 6)},
+                     {"action_range_m", optional_number(a.action_range_m)},
+                     {"tcpa_horizon_s", optional_number(a.tcpa_horizon_s)},
+                     {"action_tolerance_deg", rounded(a.action_tolerance_deg, 6)}}},
+      {"own_ship", {{"name", s.own_ship.name},
+                    {"x_m", rounded(s.own_ship.position_m.x())},
+                    {"y_m", rounded(s.own_ship.position_m.y())},
+                    {"course_deg", rounded(s.own_ship.course_deg)},
+                    {"speed_mps", rounded(s.own_ship.speed_mps)}}},
+      {"own_model", {{"preset", s.own_model.preset},
+                     {"nomoto_gain_per_s", rounded(d.nomoto_gain_per_s, 6)},
+                     {"nomoto_time_constant_s", rounded(d.nomoto_time_constant_s, 6)},
+                     {"steering_time_constant_s", rounded(d.steering_time_constant_s, 6)},
+                     {"rudder_limit_deg", rounded(d.rudder_limit_deg, 6)},
+                     {"rudder_rate_limit_dps", std::isfinite(d.rudder_rate_limit_dps)
+                                                   ? ordered_json(rounded(d.rudder_rate_limit_dps, 6))
+                                                   : ordered_json(nullptr)},
+                     {"kp", rounded(s.own_model.autopilot.kp, 6)},
+                     {"ki", rounded(s.own_model.autopilot.ki, 6)},
+                     {"kd", rounded(s.own_model.autopilot.kd, 6)}}},
+      {"targets", targets},
+  };
+}
+
+ordered_json keyframes(const SimResult& r) {
+  ordered_json out = ordered_json::array();
+  for (const KeyFrame& k : r.keyframes) {
+    out.push_back({{"label", std::string(1, k.label)}, {"t_s", rounded(k.t_s)}, {"reason", k.reason}});
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string trajectory_csv(const SimResult& r) {
+  const Scenario& s = r.scenario;
+  std::string out = "t_s,x_m,y_m,course_deg,yaw_rate_dps,rudder_deg,rudder_demand_deg,"
+                    "course_demand_deg,acting,no_admissible";
+  for (const TargetSpec& t : s.targets) {
+    const std::string c = column_stem(t.name);
+    for (const char* field : {"_x_m", "_y_m", "_course_deg", "_range_m", "_bearing_deg", "_tcpa_s",
+                              "_dcpa_m", "_conflict"}) {
+      out += "," + c + field;
+    }
+  }
+  out += "\n";
+  const auto every = static_cast<std::size_t>(std::lround(s.output_interval_s / s.control_period_s));
+  for (std::size_t k = 0; k < r.instants.size(); k += every) {
+    const Instant& in = r.instants[k];
+    const Decision& d = in.decision;
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{}", number(in.t_s, 2), number(in.own.x_m, 3),
+                       number(in.own.y_m, 3), number(in.own.course_deg, 4),
+                       number(in.own.yaw_rate_dps, 4), number(in.own.rudder_deg, 4),
+                       number(in.demanded_rudder_deg, 4), number(d.demanded_course_deg, 4),
+                       d.acting(s.avoidance.action_tolerance_deg) ? 1 : 0, d.admissible_empty ? 1 : 0);
+    for (std::size_t i = 0; i < in.targets.size(); ++i) {
+      const TargetAssessment& a = d.targets[i];
+      out += fmt::format(",{},{},{},{},{},{},{},{}", number(in.targets[i].position_m.x(), 3),
+                         number(in.targets[i].position_m.y(), 3), number(in.targets[i].course_deg, 4),
+                         number(a.range_m, 3), number(a.bearing_deg, 4),
+                         a.cpa.defined ? number(a.cpa.tcpa_s, 3) : std::string(),
+                         number(a.cpa.dcpa_m, 3), a.conflict ? 1 : 0);
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string events_json(const SimResult& r) {
+  ordered_json events = ordered_json::array();
+  for (const Event& e : r.events) {
+    ordered_json j{{"t_s", rounded(e.t_s)}, {"kind", event_kind_name(e.kind)}};
+    if (e.target) j["target"] = r.scenario.targets[*e.target].name;
+    switch (e.kind) {
+      case EventKind::ManoeuvreStart:
+      case EventKind::ActionFor: j["demanded_course_deg"] = rounded(e.value); break;
+      case EventKind::ManoeuvreEnd: j["course_deg"] = rounded(e.value); break;
+      case EventKind::Cpa: j["range_m"] = rounded(e.value); break;
+      default: break;
+    }
+    events.push_back(std::move(j));
+  }
+  ordered_json manoeuvres = ordered_json::array();
+  for (const ManoeuvreEpisode& m : r.manoeuvres) {
+    ordered_json causes = ordered_json::array();
+    for (std::size_t i : m.causes) causes.push_back(r.scenario.targets[i].name);
+    manoeuvres.push_back({{"start_s", rounded(m.start_s)}, {"end_s", rounded(m.end_s)},
+                          {"turn", m.turn > 0 ? "starboard" : "port"},
+                          {"course_start_deg", rounded(m.course_start_deg)},
+                          {"course_end_deg", rounded(m.course_end_deg)}, {"for", causes}});
+  }
+  const ordered_json doc{{"scenario", r.scenario.name}, {"seed", r.scenario.seed},
+                         {"events", events}, {"manoeuvres", manoeuvres},
+                         {"keyframes", keyframes(r)}};
+  return doc.dump(2) + "\n";
+}
+
+std::string summary_json(const SimResult& r, std::string_view tool_version) {
+  const Scenario& s = r.scenario;
+  ordered_json targets = ordered_json::array();
+  for (std::size_t i = 0; i < s.targets.size(); ++i) {
+    const TargetOutcome& o = r.outcomes[i];
+    targets.push_back({{"name", s.targets[i].name},
+                       {"kind", s.targets[i].is_static ? "static" : "ship"},
+                       {"min_distance_m", rounded(o.min_distance_m)},
+                       {"t_min_distance_s", rounded(o.t_min_distance_s)},
+                       {"radius_m", rounded(s.targets[i].radius_m)},
+                       {"violated", o.violated},
+                       {"cpa_time_s", optional_number(o.cpa_time_s)},
+                       {"cpa_distance_m", optional_number(o.cpa_distance_m)}});
+  }
+  double no_admissible_s = 0.0;
+  for (const Instant& in : r.instants) {
+    if (in.decision.admissible_empty) no_admissible_s += s.control_period_s;
+  }
+  const ordered_json doc{
+      {"scenario", s.name},
+      {"title", s.title},
+      {"seed", s.seed},
+      {"tool", {{"name", "vochart"}, {"version", std::string(tool_version)}}},
+      {"verdict", r.any_violation() ? "fail" : "pass"},
+      {"targets", targets},
+      {"manoeuvres", r.manoeuvres.size()},
+      {"no_admissible_s", rounded(no_admissible_s, 1)},
+      {"keyframes", keyframes(r)},
+      {"parameters", scenario_parameters(s)},
+  };
+  return doc.dump(2) + "\n";
+}
+
+void write_file_atomic(const std::filesystem::path& file, std::string_view content) {
+  std::error_code ec;
+  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path(), ec);
+  if (ec) throw InputError(file.parent_path().string() + ": cannot create folder: " + ec.message());
+  std::filesystem::path tmp = file;
+  static std::atomic<unsigned> counter{0};
+  tmp += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.close();
+    if (!out) {
+      std::filesystem::remove(tmp, ec);
+      throw InputError(file.string() + ": cannot write");
+    }
+  }
+  std::filesystem::rename(tmp, file, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw InputError(file.string() + ": cannot replace: " + ec.message());
+  }
+}
+
+}  // namespace vochart::io

@@ -1,0 +1,201 @@
+#include "vochart/io/scenario_loader.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "vochart/core/units.hpp"
+#include "vochart/sim/simulator.hpp"
+#include "yaml_reader.hpp"
+
+namespace vochart::io {
+
+namespace {
+
+void read_position(const YamlReader& r, ShipSpec& ship) {
+  ship.position_m = {r.one_of("x_m", "x_nm", kMetresPerNauticalMile),
+                     r.one_of("y_m", "y_nm", kMetresPerNauticalMile)};
+}
+
+double read_speed(const YamlReader& r) {
+  const double speed = r.one_of("speed_mps", "speed_kn", kMpsPerKnot);
+  r.require(speed >= 0.0, r.has("speed_mps") ? "speed_mps" : "speed_kn",
+            "speed must not be negative");
+  return speed;
+}
+
+ShipModel read_model(const YamlReader& ship) {
+  if (!ship.has("model")) return *find_ship_model("tian2015");
+  const YamlReader m = ship.child("model");
+  auto preset = [&](const std::string& name, const YAML::Node& at) {
+    const auto found = find_ship_model(name);
+    if (!found) {
+      std::string names;
+      for (const auto& n : ship_model_names()) names += (names.empty() ? "" : ", ") + n;
+      m.fail_at(at, "", "unknown ship model preset '" + name + "' (known: " + names + ")");
+    }
+    return *found;
+  };
+  if (m.node().IsScalar()) return preset(m.node().Scalar(), m.node());
+  m.expect_map({"preset", "nomoto_gain_per_s", "nomoto_time_constant_s",
+                "steering_time_constant_s", "rudder_limit_deg", "rudder_rate_limit_dps", "kp", "ki",
+                "kd"});
+  ShipModel model = preset(m.text_or("preset", "tian2015"), m.node()["preset"]);
+  ShipDynamics& d = model.dynamics;
+  d.nomoto_gain_per_s = m.number_or("nomoto_gain_per_s", d.nomoto_gain_per_s);
+  d.nomoto_time_constant_s = m.number_or("nomoto_time_constant_s", d.nomoto_time_constant_s);
+  d.steering_time_constant_s = m.number_or("steering_time_constant_s", d.steering_time_constant_s);
+  d.rudder_limit_deg = m.number_or("rudder_limit_deg", d.rudder_limit_deg);
+  d.rudder_rate_limit_dps = m.number_or("rudder_rate_limit_dps", d.rudder_rate_limit_dps);
+  model.autopilot.kp = m.number_or("kp", model.autopilot.kp);
+  model.autopilot.ki = m.number_or("ki", model.autopilot.ki);
+  model.autopilot.kd = m.number_or("kd", model.autopilot.kd);
+  m.require(d.nomoto_time_constant_s > 0.0, "nomoto_time_constant_s", "must be positive");
+  m.require(d.steering_time_constant_s > 0.0, "steering_time_constant_s", "must be positive");
+  m.require(d.rudder_limit_deg > 0.0, "rudder_limit_deg", "must be positive");
+  m.require(d.rudder_rate_limit_dps > 0.0, "rudder_rate_limit_dps", "must be positive");
+  const std::size_t overrides = m.node().size() - (m.has("preset") ? 1 : 0);
+  if (overrides > 0) model.preset += " (modified)";
+  return model;
+}
+
+ShipSpec read_own_ship(const YamlReader& r) {
+  r.expect_map({"name", "x_m", "x_nm", "y_m", "y_nm", "course_deg", "speed_mps", "speed_kn", "model"});
+  ShipSpec ship;
+  ship.name = r.text_or("name", "OS");
+  read_position(r, ship);
+  ship.course_deg = r.number("course_deg");
+  ship.speed_mps = read_speed(r);
+  return ship;
+}
+
+TargetSpec read_target(const YamlReader& r, double default_radius_m) {
+  r.expect_map({"name", "kind", "x_m", "x_nm", "y_m", "y_nm", "course_deg", "speed_mps",
+                "speed_kn", "radius_m"});
+  TargetSpec t;
+  t.name = r.text("name");
+  const std::string kind = r.text_or("kind", "ship");
+  r.require(kind == "ship" || kind == "static", "kind", "expected 'ship' or 'static', found '" + kind + "'");
+  t.is_static = kind == "static";
+  read_position(r, t);
+  if (t.is_static) {
+    t.course_deg = r.number_or("course_deg", 0.0);
+    t.speed_mps = (r.has("speed_mps") || r.has("speed_kn")) ? read_speed(r) : 0.0;
+    r.require(t.speed_mps == 0.0, r.has("speed_mps") ? "speed_mps" : "speed_kn",
+              "a static target has speed 0");
+  } else {
+    t.course_deg = r.number("course_deg");
+    t.speed_mps = read_speed(r);
+  }
+  t.radius_m = r.number_or("radius_m", default_radius_m);
+  r.require(t.radius_m > 0.0, "radius_m", "radius must be greater than 0");
+  return t;
+}
+
+void read_avoidance(const YamlReader& r, AvoidanceSettings& a) {
+  if (!r.node().IsDefined() || r.node().IsNull()) return;
+  r.expect_map({"policy", "margin_deg", "action_range_m", "tcpa_horizon_s", "action_tolerance_deg"});
+  const std::string policy = r.text_or("policy", "nearest-current");
+  r.require(policy == "nearest-current", "policy",
+            "unknown policy '" + policy + "' (known: nearest-current)");
+  a.margin_deg = r.number_or("margin_deg", a.margin_deg);
+  r.require(a.margin_deg > 0.0 && a.margin_deg < 90.0, "margin_deg",
+            "must be greater than 0 and below 90 (with 0 no course is ever admissible)");
+  a.action_range_m = r.optional_number("action_range_m");
+  r.require(!a.action_range_m || *a.action_range_m > 0.0, "action_range_m", "must be positive");
+  a.tcpa_horizon_s = r.optional_number("tcpa_horizon_s");
+  r.require(!a.tcpa_horizon_s || *a.tcpa_horizon_s > 0.0, "tcpa_horizon_s", "must be positive");
+  a.action_tolerance_deg = r.number_or("action_tolerance_deg", a.action_tolerance_deg);
+  r.require(a.action_tolerance_deg >= 0.0, "action_tolerance_deg", "must not be negative");
+}
+
+void read_timing(const YamlReader& r, Scenario& s) {
+  s.duration_s = r.number_or("duration_s", s.duration_s);
+  r.require(s.duration_s > 0.0, "duration_s", "must be positive");
+  s.step_s = r.number_or("integration_step_s", s.step_s);
+  r.require(s.step_s > 0.0, "integration_step_s", "must be positive");
+  s.control_period_s = r.number_or("control_period_s", s.control_period_s);
+  r.require(s.control_period_s > 0.0, "control_period_s", "must be positive");
+  r.require(is_whole_multiple(s.control_period_s, s.step_s), "control_period_s",
+            "must be a whole multiple of integration_step_s (" + std::to_string(s.step_s) + " s)");
+  s.output_interval_s = r.number_or("output_interval_s", s.output_interval_s);
+  r.require(is_whole_multiple(s.output_interval_s, s.control_period_s), "output_interval_s",
+            "must be a whole multiple of control_period_s");
+  s.episode_gap_s = r.number_or("episode_gap_s", s.episode_gap_s);
+  r.require(s.episode_gap_s >= 0.0, "episode_gap_s", "must not be negative");
+  r.require(s.duration_s / s.control_period_s <= 1e7, "duration_s", "more than 10^7 control instants");
+}
+
+}  // namespace
+
+Scenario load_scenario_text(std::string_view text, const std::string& file_label) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(text));
+  } catch (const YAML::ParserException& e) {
+    throw ScenarioError(file_label, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax: " + e.msg);
+  }
+  if (!root.IsDefined() || root.IsNull()) throw ScenarioError(file_label, 0, 0, "", "the file is empty");
+  const YamlReader r(root, file_label, "");
+  r.expect_map({"name", "title", "description", "source", "seed", "duration_s",
+                "integration_step_s", "control_period_s", "output_interval_s", "episode_gap_s",
+                "safety_radius_m", "noise", "avoidance", "own_ship", "targets", "keyframes_s",
+                "origin"});
+  Scenario s;
+  s.name = r.text("name");
+  r.require(!s.name.empty(), "name", "must not be empty");
+  s.title = r.text_or("title", s.name);
+  s.description = r.text_or("description", "");
+  s.source = r.text_or("source", "");
+  s.seed = r.whole_or("seed", s.seed);
+  read_timing(r, s);
+
+  const double radius = r.number_or("safety_radius_m", 500.0);
+  r.require(radius > 0.0, "safety_radius_m", "radius must be greater than 0");
+  if (r.has("noise")) {
+    const YamlReader n = r.child("noise");
+    n.expect_map({"course_mean_deg", "course_std_deg"});
+    s.noise.mean_deg = n.number_or("course_mean_deg", s.noise.mean_deg);
+    s.noise.stddev_deg = n.number_or("course_std_deg", s.noise.stddev_deg);
+    n.require(s.noise.stddev_deg >= 0.0, "course_std_deg", "must not be negative");
+  }
+  read_avoidance(r.child("avoidance"), s.avoidance);
+
+  if (!r.has("own_ship")) r.fail_at(root, "own_ship", "missing required section");
+  const YamlReader own = r.child("own_ship");
+  s.own_ship = read_own_ship(own);
+  s.own_model = read_model(own);
+
+  std::set<std::string> names{s.own_ship.name};
+  for (const YamlReader& t : r.sequence("targets")) {
+    s.targets.push_back(read_target(t, radius));
+    if (!names.insert(s.targets.back().name).second) {
+      t.fail_at(t.node()["name"], "name", "duplicate ship name '" + s.targets.back().name + "'");
+    }
+  }
+  s.keyframe_times_s = r.numbers("keyframes_s");
+  for (double t : s.keyframe_times_s) {
+    r.require(t >= 0.0 && t <= s.duration_s, "keyframes_s", "key frame times must lie within the run");
+  }
+  r.require(std::is_sorted(s.keyframe_times_s.begin(), s.keyframe_times_s.end()), "keyframes_s",
+            "key frame times must be in increasing order");
+  r.require(s.keyframe_times_s.size() <= 26, "keyframes_s", "at most 26 key frames");
+  if (r.has("origin")) {
+    const YamlReader o = r.child("origin");
+    o.expect_map({"latitude_deg", "longitude_deg"});
+    s.origin = GeoOrigin{o.number("latitude_deg"), o.number("longitude_deg")};
+    o.require(std::abs(s.origin->latitude_deg) < 85.0, "latitude_deg", "must lie within ±85°");
+  }
+  return s;
+}
+
+Scenario load_scenario_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string() + ": cannot open the scenario file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return load_scenario_text(text.str(), file.string());
+}
+
+}  // namespace vochart::io

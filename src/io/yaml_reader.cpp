@@ -1,0 +1,147 @@
+#include "yaml_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace vochart::io {
+
+namespace {
+
+const char* type_name(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map: return "a mapping";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Scalar: return "a scalar";
+    case YAML::NodeType::Null: return "null";
+    default: return "nothing";
+  }
+}
+
+}  // namespace
+
+std::string YamlReader::key_path(const std::string& key) const {
+  if (path_.empty()) return key;
+  if (key.empty()) return path_;
+  return path_ + "." + key;
+}
+
+void YamlReader::fail(const std::string& message) const { fail_at(node_, "", message); }
+
+void YamlReader::fail_at(const YAML::Node& at, const std::string& key,
+                         const std::string& message) const {
+  const YAML::Mark mark = at.Mark();
+  const bool known = mark.line >= 0 && !mark.is_null();
+  throw ScenarioError(file_, known ? mark.line + 1 : 0, known ? mark.column + 1 : 0, key_path(key),
+                      message);
+}
+
+void YamlReader::require(bool ok, const char* key, const std::string& message) const {
+  if (ok) return;
+  const YAML::Node value = node_[key];
+  fail_at(value.IsDefined() ? value : node_, key, message);
+}
+
+void YamlReader::expect_map(std::initializer_list<const char*> allowed) const {
+  if (!node_.IsMap()) fail(std::string("expected a mapping, found ") + type_name(node_));
+  std::set<std::string> seen;
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.as<std::string>();
+    const bool known = std::any_of(allowed.begin(), allowed.end(),
+                                   [&](const char* a) { return key == a; });
+    if (!known) {
+      std::string list;
+      for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+      fail_at(entry.first, key, "unknown key (expected one of: " + list + ")");
+    }
+    if (!seen.insert(key).second) fail_at(entry.first, key, "duplicate key");
+  }
+}
+
+YamlReader YamlReader::child(const char* key) const {
+  return YamlReader(node_[key], file_, key_path(key));
+}
+
+std::vector<YamlReader> YamlReader::sequence(const char* key) const {
+  std::vector<YamlReader> out;
+  const YAML::Node value = node_[key];
+  if (!value.IsDefined() || value.IsNull()) return out;
+  if (!value.IsSequence()) fail_at(value, key, std::string("expected a list, found ") + type_name(value));
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    out.emplace_back(value[i], file_, key_path(key) + "[" + std::to_string(i) + "]");
+  }
+  return out;
+}
+
+double YamlReader::as_number(const YAML::Node& value, const std::string& key) const {
+  if (!value.IsScalar()) {
+    fail_at(value, key, std::string("expected a number, found ") + type_name(value));
+  }
+  double x = 0.0;
+  try {
+    x = value.as<double>();
+  } catch (const YAML::Exception&) {
+    fail_at(value, key, "expected a number, found '" + value.Scalar() + "'");
+  }
+  if (!std::isfinite(x)) fail_at(value, key, "must be a finite number, found " + value.Scalar());
+  return x;
+}
+
+double YamlReader::number(const char* key) const {
+  const YAML::Node value = node_[key];
+  if (!value.IsDefined() || value.IsNull()) fail_at(node_, key, "missing required number");
+  return as_number(value, key);
+}
+
+double YamlReader::number_or(const char* key, double fallback) const {
+  return optional_number(key).value_or(fallback);
+}
+
+std::optional<double> YamlReader::optional_number(const char* key) const {
+  const YAML::Node value = node_[key];
+  if (!value.IsDefined() || value.IsNull()) return std::nullopt;
+  return as_number(value, key);
+}
+
+std::string YamlReader::text(const char* key) const {
+  const YAML::Node value = node_[key];
+  if (!value.IsDefined() || value.IsNull()) fail_at(node_, key, "missing required text");
+  if (!value.IsScalar()) fail_at(value, key, std::string("expected text, found ") + type_name(value));
+  return value.Scalar();
+}
+
+std::string YamlReader::text_or(const char* key, const std::string& fallback) const {
+  return has(key) ? text(key) : fallback;
+}
+
+unsigned long long YamlReader::whole_or(const char* key, unsigned long long fallback) const {
+  const YAML::Node value = node_[key];
+  if (!value.IsDefined() || value.IsNull()) return fallback;
+  if (!value.IsScalar()) fail_at(value, key, "expected a whole number");
+  const std::string& s = value.Scalar();
+  if (s.empty() || !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; }) ||
+      s.size() > 19) {
+    fail_at(value, key, "expected a whole number from 0 to 10^19, found '" + s + "'");
+  }
+  return std::stoull(s);
+}
+
+std::vector<double> YamlReader::numbers(const char* key) const {
+  std::vector<double> out;
+  const YAML::Node value = node_[key];
+  if (!value.IsDefined() || value.IsNull()) return out;
+  if (!value.IsSequence()) fail_at(value, key, "expected a list of numbers");
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    out.push_back(as_number(value[i], std::string(key) + "[" + std::to_string(i) + "]"));
+  }
+  return out;
+}
+
+double YamlReader::one_of(const char* key, const char* alt_key, double alt_scale) const {
+  const bool a = has(key), b = has(alt_key);
+  if (a && b) fail_at(node_[alt_key], alt_key, std::string("give either ") + key + " or " + alt_key + ", not both");
+  if (!a && !b) fail_at(node_, key, std::string("missing required number (or ") + alt_key + ")");
+  return a ? number(key) : number(alt_key) * alt_scale;
+}
+
+}  // namespace vochart::io

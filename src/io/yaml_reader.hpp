@@ -1,0 +1,57 @@
+#pragma once
+// A thin reader over yaml-cpp that knows where it is: every error names file, line, column and
+// the key path (e.g. targets[1].speed_mps). Private to io/.
+
+#include <yaml-cpp/yaml.h>
+
+#include <initializer_list>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vochart/core/errors.hpp"
+
+namespace vochart::io {
+
+class YamlReader {
+ public:
+  YamlReader(YAML::Node node, std::string file, std::string path)
+      : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+
+  const YAML::Node& node() const { return node_; }
+  const std::string& path() const { return path_; }
+
+  [[noreturn]] void fail(const std::string& message) const;
+  [[noreturn]] void fail_at(const YAML::Node& at, const std::string& key,
+                            const std::string& message) const;
+
+  /// Requires a mapping whose keys are all in `allowed` and appear once.
+  void expect_map(std::initializer_list<const char*> allowed) const;
+  bool has(const char* key) const { return node_[key].IsDefined() && !node_[key].IsNull(); }
+  YamlReader child(const char* key) const;
+  /// The elements of a sequence at `key` (empty when absent).
+  std::vector<YamlReader> sequence(const char* key) const;
+
+  double number(const char* key) const;                         ///< required finite number
+  double number_or(const char* key, double fallback) const;
+  std::optional<double> optional_number(const char* key) const;
+  std::string text(const char* key) const;                      ///< required string
+  std::string text_or(const char* key, const std::string& fallback) const;
+  unsigned long long whole_or(const char* key, unsigned long long fallback) const;
+  std::vector<double> numbers(const char* key) const;           ///< optional list of numbers
+
+  /// Exactly one of two keys, converted by `scale` for the second (e.g. x_m or x_nm).
+  double one_of(const char* key, const char* alt_key, double alt_scale) const;
+
+  /// Fails at `key` unless `ok`.
+  void require(bool ok, const char* key, const std::string& message) const;
+
+ private:
+  std::string key_path(const std::string& key) const;
+  double as_number(const YAML::Node& value, const std::string& key) const;
+  YAML::Node node_;
+  std::string file_;
+  std::string path_;
+};
+
+}  // namespace vochart::io

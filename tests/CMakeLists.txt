@@ -1,0 +1,30 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# One test executable per folder of tests/, linked to the libraries it exercises.
+function(vochart_test_suite name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  add_executable(tests_${name} ${sources})
+  target_include_directories(tests_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(tests_${name} PRIVATE
+    VOCHART_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VOCHART_BINARY="$<TARGET_FILE:vochart>")
+  target_link_libraries(tests_${name} PRIVATE ${ARG_LIBS} Catch2::Catch2WithMain vochart_warnings)
+  add_dependencies(tests_${name} vochart)
+  catch_discover_tests(tests_${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600)
+endfunction()
+
+vochart_test_suite(core LIBS vochart_core)
+vochart_test_suite(geometry LIBS vochart_core)
+vochart_test_suite(model LIBS vochart_core)
+vochart_test_suite(sim LIBS vochart_core)
+vochart_test_suite(io LIBS vochart_io)
+vochart_test_suite(cli LIBS vochart_io nlohmann_json::nlohmann_json)
+# --- chart + render tests (issue 3) ---
+# --- end chart ---
+# --- space-time tests (issue 5) ---
+# --- end space-time ---
+
+# The core must never see rendering, YAML or templates (STYLE.md): grep its headers and sources.
+add_test(NAME "architecture: core includes no rendering, YAML or template headers"
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_core_includes.cmake)
