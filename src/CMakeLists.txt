@@ -18,11 +18,6 @@ endfunction()
 vochart_library(vochart_core DIRS core geometry model avoidance sim PUBLIC_DEPS Eigen3::Eigen)
 vochart_library(vochart_io DIRS io PUBLIC_DEPS vochart_core PRIVATE_DEPS yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
 
-# --- chart + Cairo render (issue 3): vochart_chart (no Cairo) and vochart_render_cairo -------
-# (owned by the chart work; keep Cairo/libdeflate PRIVATE to the render library)
-# --- end chart ----------------------------------------------------------------------------------
-
-# --- space-time 3D view (issue 5): vochart_scene3d (no GL) and vochart_render_gl -------------------
 # --- end space-time -----------------------------------------------------------------------------
 
 # The paper's scenarios are compiled into the binary so `vochart` with no arguments works anywhere.
@@ -41,7 +36,7 @@ file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_library(vochart_cli STATIC ${cli_sources} ${embedded_cpp})
 target_include_directories(vochart_cli PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(vochart_cli PRIVATE VOCHART_VERSION="${PROJECT_VERSION}")
-target_link_libraries(vochart_cli PUBLIC vochart_io PRIVATE vochart_warnings CLI11::CLI11 fmt::fmt
+target_link_libraries(vochart_cli PUBLIC vochart_io  PRIVATE vochart_warnings CLI11::CLI11 fmt::fmt
                       nlohmann_json::nlohmann_json)
 
 add_executable(vochart main.cpp)

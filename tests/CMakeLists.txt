@@ -10,19 +10,18 @@ function(vochart_test_suite name)
   target_compile_definitions(tests_${name} PRIVATE
     VOCHART_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VOCHART_BINARY="$<TARGET_FILE:vochart>")
   target_link_libraries(tests_${name} PRIVATE ${ARG_LIBS} Catch2::Catch2WithMain vochart_warnings)
-  add_dependencies(tests_${name} vochart)
+  if(name STREQUAL "cli")
+    add_dependencies(tests_${name} vochart)  # the CLI tests run the real binary
+  endif()
   catch_discover_tests(tests_${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600)
 endfunction()
 
 vochart_test_suite(core LIBS vochart_core)
 vochart_test_suite(geometry LIBS vochart_core)
 vochart_test_suite(model LIBS vochart_core)
-vochart_test_suite(sim LIBS vochart_core)
+vochart_test_suite(sim LIBS vochart_io)
 vochart_test_suite(io LIBS vochart_io)
 vochart_test_suite(cli LIBS vochart_io nlohmann_json::nlohmann_json)
-# --- chart + render tests (issue 3) ---
-# --- end chart ---
-# --- space-time tests (issue 5) ---
 # --- end space-time ---
 
 # The core must never see rendering, YAML or templates (STYLE.md): grep its headers and sources.

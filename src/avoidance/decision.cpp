@@ -10,31 +10,40 @@ namespace vochart {
 
 namespace {
 
-// Fallback when no course is admissible (MODEL.md §4 edge cases): the course, sampled every
-// half degree, that maximises the smallest future miss distance over the considered targets;
-// ties go to the course nearest the current one.
+// The smallest future miss distance over the considered targets if the own ship sailed `course`.
+double least_miss_m(const OwnView& own, std::span<const TargetView> targets,
+                    const std::vector<TargetAssessment>& assessed, double course) {
+  const Eigen::Vector2d own_velocity = velocity_vector(own.speed_mps, course);
+  double least = std::numeric_limits<double>::infinity();
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    if (!assessed[t].considered) continue;
+    const Eigen::Vector2d p = targets[t].position_m - own.position_m;
+    const ClosestApproach cpa = closest_approach(p, own_velocity - targets[t].velocity_mps);
+    least = std::min(least, cpa.defined && cpa.tcpa_s > 0.0 ? cpa.dcpa_m : p.norm());
+  }
+  return least;
+}
+
+// Fallback when no course is admissible (MODEL.md §4 edge cases): the course that maximises the
+// smallest future miss distance, searched every 5° and then every 0.25° around the best; ties go
+// to the course nearest the current one (the search walks outward from it, starboard first).
 double max_min_miss_course(const OwnView& own, std::span<const TargetView> targets,
                            const std::vector<TargetAssessment>& assessed) {
-  double best_course = own.course_deg;
+  double best_course = wrap_360(own.course_deg);
   double best_miss = -1.0;
-  double best_turn = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < 720; ++i) {
-    const double course = wrap_360(own.course_deg + 0.5 * (i % 2 == 0 ? i / 2 : -(i + 1) / 2));
-    const Eigen::Vector2d own_velocity = velocity_vector(own.speed_mps, course);
-    double least = std::numeric_limits<double>::infinity();
-    for (std::size_t t = 0; t < targets.size(); ++t) {
-      if (!assessed[t].considered) continue;
-      const Eigen::Vector2d p = targets[t].position_m - own.position_m;
-      const ClosestApproach cpa = closest_approach(p, own_velocity - targets[t].velocity_mps);
-      least = std::min(least, cpa.defined && cpa.tcpa_s > 0.0 ? cpa.dcpa_m : p.norm());
+  auto search = [&](double centre, double step, int half_count) {
+    for (int i = 0; i <= 2 * half_count; ++i) {
+      const int k = i % 2 == 0 ? i / 2 : -(i + 1) / 2;
+      const double course = wrap_360(centre + step * k);
+      const double miss = least_miss_m(own, targets, assessed, course);
+      if (miss > best_miss) {
+        best_miss = miss;
+        best_course = course;
+      }
     }
-    const double turn = std::abs(wrap_180(course - own.course_deg));
-    if (least > best_miss || (least == best_miss && turn < best_turn)) {
-      best_miss = least;
-      best_course = course;
-      best_turn = turn;
-    }
-  }
+  };
+  search(best_course, 5.0, 36);
+  search(best_course, 0.25, 20);
   return best_course;
 }
 
@@ -52,6 +61,7 @@ Decision decide(const AvoidanceSettings& settings, const OwnView& own,
   if (settings.tcpa_horizon_s) options.time_horizon_s = *settings.tcpa_horizon_s;
   const Eigen::Vector2d own_velocity = velocity_vector(own.speed_mps, own.course_deg);
 
+  std::vector<CourseArc> forbidden_arcs;
   for (const TargetView& target : targets) {
     const Obstacle obstacle{target.position_m - own.position_m, target.velocity_mps, target.radius_m};
     const CollidingCourses colliding = colliding_courses(obstacle, own.speed_mps, options);
@@ -64,13 +74,17 @@ Decision decide(const AvoidanceSettings& settings, const OwnView& own,
     a.considered = !settings.action_range_m || a.range_m <= *settings.action_range_m;
     a.conflict = a.colliding.contains(decision.course_deg);
     a.cpa = closest_approach(obstacle.relative_position_m, own_velocity - target.velocity_mps);
-    if (a.considered) decision.forbidden = decision.forbidden.united(a.colliding);
+    if (a.considered) {
+      forbidden_arcs.insert(forbidden_arcs.end(), a.colliding.arcs().begin(), a.colliding.arcs().end());
+    }
     decision.targets.push_back(std::move(a));
   }
 
-  decision.admissible = decision.forbidden.expanded(settings.margin_deg).complement();
-  const std::optional<double> nearest =
-      nearest_admissible(decision.forbidden, decision.course_deg, settings.margin_deg);
+  // One normalisation for all targets: uniting pairwise would cost O(n²) for n targets.
+  decision.forbidden = CourseSet::from_arcs(std::move(forbidden_arcs));
+  const CourseSet blocked = decision.forbidden.expanded(settings.margin_deg);
+  decision.admissible = blocked.complement();
+  const std::optional<double> nearest = nearest_outside(blocked, decision.course_deg);
   decision.admissible_empty = !nearest.has_value();
   decision.demanded_course_deg =
       nearest ? *nearest : max_min_miss_course(own, targets, decision.targets);

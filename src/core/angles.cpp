@@ -5,6 +5,13 @@
 namespace vochart {
 
 double wrap_360(double deg) {
+  // Most calls are a turn or two away from the range; fmod is for the rest.
+  if (deg >= 0.0 && deg < 360.0) return deg;
+  if (deg >= -360.0 && deg < 0.0) {
+    const double w = deg + 360.0;
+    return w >= 360.0 ? 0.0 : w;
+  }
+  if (deg >= 360.0 && deg < 720.0) return deg - 360.0;
   double w = std::fmod(deg, 360.0);
   if (w < 0.0) w += 360.0;
   // fmod of a tiny negative number plus 360 rounds to 360 itself.

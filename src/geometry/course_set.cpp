@@ -9,32 +9,6 @@
 
 namespace vochart {
 
-namespace {
-
-struct Interval {
-  double lo;
-  double hi;
-};
-
-// Unrolls arcs onto [0, 360] as linear intervals; an arc crossing 360 becomes two.
-std::vector<Interval> unroll(const std::vector<CourseArc>& arcs) {
-  std::vector<Interval> out;
-  for (const CourseArc& a : arcs) {
-    if (a.width_deg >= 360.0) return {{0.0, 360.0}};
-    const double from = wrap_360(a.from_deg);
-    const double end = from + a.width_deg;
-    if (end <= 360.0) {
-      out.push_back({from, end});
-    } else {
-      out.push_back({from, 360.0});
-      out.push_back({0.0, end - 360.0});
-    }
-  }
-  return out;
-}
-
-}  // namespace
-
 double CourseArc::to_deg() const { return wrap_360(from_deg + width_deg); }
 
 bool CourseArc::contains(double course_deg) const {
@@ -49,41 +23,45 @@ CourseSet CourseSet::arc(double from_deg, double to_deg) {
   return normalised({{from, wrap_360(to_deg - from)}});
 }
 
-CourseSet CourseSet::from_arcs(const std::vector<CourseArc>& arcs) {
+CourseSet CourseSet::from_arcs(std::vector<CourseArc> arcs) {
   for (const CourseArc& a : arcs) {
     VOCHART_CHECK(std::isfinite(a.from_deg) && a.width_deg >= 0.0,
                   "arc from " + std::to_string(a.from_deg) + " width " + std::to_string(a.width_deg));
   }
-  return normalised(arcs);
+  return normalised(std::move(arcs));
 }
 
 CourseSet CourseSet::normalised(std::vector<CourseArc> arcs) {
-  std::vector<Interval> iv = unroll(arcs);
-  if (iv.empty()) return CourseSet();
-  std::sort(iv.begin(), iv.end(), [](const Interval& a, const Interval& b) {
-    return a.lo < b.lo || (a.lo == b.lo && a.hi > b.hi);
-  });
-  std::vector<Interval> merged{iv.front()};
-  for (std::size_t i = 1; i < iv.size(); ++i) {
-    if (iv[i].lo <= merged.back().hi) {
-      merged.back().hi = std::max(merged.back().hi, iv[i].hi);
+  // In place, no allocation: wrap the starts, sort, merge along the circle, then let the last
+  // arc, which may run past 360, swallow the first ones it reaches.
+  for (CourseArc& a : arcs) {
+    if (a.width_deg >= 360.0) return full();
+    a.from_deg = wrap_360(a.from_deg);
+  }
+  if (arcs.size() <= 1) return CourseSet(std::move(arcs));
+  std::sort(arcs.begin(), arcs.end(),
+            [](const CourseArc& a, const CourseArc& b) { return a.from_deg < b.from_deg; });
+  std::size_t n = 0;  // arcs[0, n] merged so far
+  for (std::size_t i = 1; i < arcs.size(); ++i) {
+    const double end = arcs[n].from_deg + arcs[n].width_deg;
+    if (arcs[i].from_deg <= end) {
+      arcs[n].width_deg = std::max(end, arcs[i].from_deg + arcs[i].width_deg) - arcs[n].from_deg;
     } else {
-      merged.push_back(iv[i]);
+      arcs[++n] = arcs[i];
     }
   }
-  if (merged.size() == 1 && merged[0].lo <= 0.0 && merged[0].hi >= 360.0) return full();
-  // An interval ending at 360 and one starting at 0 are one arc across north.
-  bool join = merged.size() > 1 && merged.front().lo <= 0.0 && merged.back().hi >= 360.0;
-  std::vector<CourseArc> out;
-  for (std::size_t i = join ? 1 : 0; i < merged.size(); ++i) {
-    const bool last = i + 1 == merged.size();
-    double width = merged[i].hi - merged[i].lo;
-    if (join && last) width += merged.front().hi;
-    out.push_back({merged[i].lo >= 360.0 ? 0.0 : merged[i].lo, width});
+  arcs.resize(n + 1);
+  std::size_t first = 0;
+  CourseArc& last = arcs.back();
+  while (first + 1 < arcs.size() && arcs[first].from_deg + 360.0 <= last.from_deg + last.width_deg) {
+    const double end = std::max(last.from_deg + last.width_deg,
+                                arcs[first].from_deg + arcs[first].width_deg + 360.0);
+    last.width_deg = end - last.from_deg;
+    ++first;
   }
-  std::sort(out.begin(), out.end(),
-            [](const CourseArc& a, const CourseArc& b) { return a.from_deg < b.from_deg; });
-  return CourseSet(std::move(out));
+  if (last.width_deg >= 360.0) return full();
+  arcs.erase(arcs.begin(), arcs.begin() + static_cast<std::ptrdiff_t>(first));
+  return CourseSet(std::move(arcs));
 }
 
 bool CourseSet::is_full() const { return arcs_.size() == 1 && arcs_[0].width_deg >= 360.0; }
@@ -91,6 +69,13 @@ bool CourseSet::is_full() const { return arcs_.size() == 1 && arcs_[0].width_deg
 bool CourseSet::contains(double course_deg) const {
   return std::any_of(arcs_.begin(), arcs_.end(),
                      [&](const CourseArc& a) { return a.contains(course_deg); });
+}
+
+bool CourseSet::contains_within(double course_deg, double margin_deg) const {
+  return std::any_of(arcs_.begin(), arcs_.end(), [&](const CourseArc& a) {
+    return a.width_deg + 2 * margin_deg >= 360.0 ||
+           wrap_360(course_deg - a.from_deg + margin_deg) <= a.width_deg + 2 * margin_deg;
+  });
 }
 
 double CourseSet::measure_deg() const {
@@ -132,7 +117,10 @@ CourseSet CourseSet::expanded(double margin_deg) const {
 
 std::optional<double> nearest_admissible(const CourseSet& forbidden, double reference_deg,
                                          double margin_deg) {
-  const CourseSet blocked = forbidden.expanded(margin_deg);
+  return nearest_outside(forbidden.expanded(margin_deg), reference_deg);
+}
+
+std::optional<double> nearest_outside(const CourseSet& blocked, double reference_deg) {
   if (blocked.is_full()) return std::nullopt;
   const double ref = wrap_360(reference_deg);
   for (const CourseArc& a : blocked.arcs()) {

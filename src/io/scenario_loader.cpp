@@ -141,7 +141,7 @@ Scenario load_scenario_text(std::string_view text, const std::string& file_label
   r.expect_map({"name", "title", "description", "source", "seed", "duration_s",
                 "integration_step_s", "control_period_s", "output_interval_s", "episode_gap_s",
                 "safety_radius_m", "noise", "avoidance", "own_ship", "targets", "keyframes_s",
-                "origin"});
+                "origin", "view"});
   Scenario s;
   s.name = r.text("name");
   r.require(!s.name.empty(), "name", "must not be empty");
@@ -186,6 +186,12 @@ Scenario load_scenario_text(std::string_view text, const std::string& file_label
     o.expect_map({"latitude_deg", "longitude_deg"});
     s.origin = GeoOrigin{o.number("latitude_deg"), o.number("longitude_deg")};
     o.require(std::abs(s.origin->latitude_deg) < 85.0, "latitude_deg", "must lie within ±85°");
+  }
+  if (r.has("view")) {
+    const YamlReader v = r.child("view");
+    v.expect_map({"center_x_m", "center_y_m", "width_m"});
+    s.view = ViewSettings{v.number("center_x_m"), v.number("center_y_m"), v.number("width_m")};
+    v.require(s.view->width_m > 0.0, "width_m", "must be greater than 0");
   }
   return s;
 }

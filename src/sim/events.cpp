@@ -61,7 +61,7 @@ void derive_manoeuvres(SimResult& r) {
     ep.turn = wrap_180(first.demanded_course_deg - first.course_deg) >= 0.0 ? 1 : -1;
     for (std::size_t i = 0; i < first.targets.size(); ++i) {
       const TargetAssessment& a = first.targets[i];
-      if (a.considered && a.colliding.expanded(sc.avoidance.margin_deg).contains(first.course_deg)) {
+      if (a.considered && a.colliding.contains_within(first.course_deg, sc.avoidance.margin_deg)) {
         ep.causes.push_back(i);
       }
     }
@@ -91,7 +91,7 @@ void derive_target_events(SimResult& r, std::size_t i) {
          const Decision& d = r.instants[k].decision;
          const TargetAssessment& a = d.targets[i];
          return d.acting(tol) && a.considered &&
-                a.colliding.expanded(sc.avoidance.margin_deg).contains(d.course_deg);
+                a.colliding.contains_within(d.course_deg, sc.avoidance.margin_deg);
        }, gap)) {
     r.events.push_back({r.instants[s.first].t_s, EventKind::ActionFor, i,
                         r.instants[s.first].decision.demanded_course_deg});

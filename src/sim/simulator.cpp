@@ -47,7 +47,8 @@ Instant step(const World& world, SimState& state) {
   instant.t_s = state.t_s(world);
   instant.own = state.own;
 
-  std::vector<TargetView> views;
+  std::vector<TargetView>& views = state.views;
+  views.clear();
   for (std::size_t i = 0; i < state.targets.size(); ++i) {
     TargetMotion& target = state.targets[i];
     target.draw_noise();
@@ -59,11 +60,12 @@ Instant step(const World& world, SimState& state) {
   instant.demanded_rudder_deg = state.autopilot.update(instant.decision.demanded_course_deg,
                                                        state.own.course_deg, state.own.rudder_deg);
 
+  state.own_positions_m.resize(static_cast<std::size_t>(world.substeps_per_control));
+  state.own = integrate_rk4_steps(state.own, sc.own_model.dynamics, sc.own_ship.speed_mps,
+                                  instant.demanded_rudder_deg, sc.step_s, state.own_positions_m);
   for (int sub = 0; sub < world.substeps_per_control; ++sub) {
-    state.own = integrate_rk4(state.own, sc.own_model.dynamics, sc.own_ship.speed_mps,
-                              instant.demanded_rudder_deg, sc.step_s);
     const double t = instant.t_s + (sub + 1) * sc.step_s;
-    const Eigen::Vector2d own_position{state.own.x_m, state.own.y_m};
+    const Eigen::Vector2d& own_position = state.own_positions_m[static_cast<std::size_t>(sub)];
     for (std::size_t i = 0; i < state.targets.size(); ++i) {
       state.targets[i].advance(sc.step_s);
       const double d = (state.targets[i].position_m() - own_position).norm();

@@ -28,12 +28,15 @@ class CourseSet {
   /// The closed arc from `from_deg` clockwise to `to_deg` (any real numbers; wrapped).
   /// from == to gives one course; pass width 360 via full() for the circle.
   static CourseSet arc(double from_deg, double to_deg);
-  static CourseSet from_arcs(const std::vector<CourseArc>& arcs);
+  static CourseSet from_arcs(std::vector<CourseArc> arcs);
 
   const std::vector<CourseArc>& arcs() const { return arcs_; }
   bool empty() const { return arcs_.empty(); }
   bool is_full() const;
   bool contains(double course_deg) const;
+  /// Whether the course lies within `margin_deg` of the set (as expanded(margin).contains, without
+  /// building the widened set).
+  bool contains_within(double course_deg, double margin_deg) const;
   /// Total angular measure in degrees, in [0, 360].
   double measure_deg() const;
 
@@ -58,5 +61,9 @@ class CourseSet {
 /// widened forbidden set is the whole circle.
 std::optional<double> nearest_admissible(const CourseSet& forbidden, double reference_deg,
                                          double margin_deg);
+
+/// The same for a set already widened by the margin: the reference when outside `blocked`, else
+/// the nearer end of the arc holding it (starboard on a tie); empty when `blocked` is full.
+std::optional<double> nearest_outside(const CourseSet& blocked, double reference_deg);
 
 }  // namespace vochart

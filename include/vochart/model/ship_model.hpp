@@ -4,7 +4,9 @@
 // δ and ψ in deg, r in deg/s, K in 1/s, T and τ in s (the only reading under which the paper's
 // gains give a stable loop).
 
+#include <Eigen/Core>
 #include <limits>
+#include <span>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -35,7 +37,7 @@ struct ShipModel {
   AutopilotGains autopilot;
 };
 
-/// The preset of that name (`tian2015`, `merchant`), or nothing.
+/// The preset of that name (`tian2015`), or nothing.
 std::optional<ShipModel> find_ship_model(std::string_view preset);
 std::vector<std::string> ship_model_names();
 
@@ -51,5 +53,11 @@ struct OwnShipState {
 /// Advances the state by `step_s` with one classical RK4 step, speed and demanded rudder held.
 OwnShipState integrate_rk4(const OwnShipState& state, const ShipDynamics& dynamics,
                            double speed_mps, double demanded_rudder_deg, double step_s);
+
+/// `positions_m.size()` RK4 steps in a row, writing the position (north, east) after each; the
+/// same numbers as repeated integrate_rk4 to rounding, with one cos/sin call for the whole run.
+OwnShipState integrate_rk4_steps(const OwnShipState& state, const ShipDynamics& dynamics,
+                                 double speed_mps, double demanded_rudder_deg, double step_s,
+                                 std::span<Eigen::Vector2d> positions_m);
 
 }  // namespace vochart

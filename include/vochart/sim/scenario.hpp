@@ -32,6 +32,13 @@ struct GeoOrigin {
   double longitude_deg = 0.0;
 };
 
+/// How charts frame the scenario instead of fitting the whole encounter (the `view` block).
+struct ViewSettings {
+  double center_x_m = 0.0;  ///< north
+  double center_y_m = 0.0;  ///< east
+  double width_m = 10000.0; ///< shown across the chart area
+};
+
 struct Scenario {
   std::string name;         ///< file-name-safe identifier, used for the output folder
   std::string title;
@@ -53,6 +60,7 @@ struct Scenario {
 
   std::vector<double> keyframe_times_s;  ///< explicit key frames; empty = found from the run
   std::optional<GeoOrigin> origin;
+  std::optional<ViewSettings> view;
 };
 
 }  // namespace vochart

@@ -26,6 +26,9 @@ struct SimState {
   std::vector<TargetMotion> targets;
   std::vector<double> min_distance_m;     ///< running minimum per target
   std::vector<double> t_min_distance_s;
+  // Scratch buffers reused every control instant (no allocation in the loop).
+  std::vector<TargetView> views;
+  std::vector<Eigen::Vector2d> own_positions_m;
 
   double t_s(const World& world) const { return control_index * world.scenario.control_period_s; }
 };

@@ -1,0 +1,140 @@
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <sys/wait.h>
+
+using Catch::Matchers::Contains;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  int exit_code;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// Runs the real vochart binary in `cwd` with `args`, capturing stdout and stderr.
+Run vochart(const std::string& args, const fs::path& cwd) {
+  const fs::path out = cwd / ".stdout", err = cwd / ".stderr";
+  const std::string cmd = "cd '" + cwd.string() + "' && '" + VOCHART_BINARY + "' " + args + " >'" +
+                          out.string() + "' 2>'" + err.string() + "'";
+  const int status = std::system(cmd.c_str());
+  Run r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  fs::remove(out);
+  fs::remove(err);
+  return r;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("vochart-cli-" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string scenario(const std::string& name) {
+  return std::string(VOCHART_SOURCE_DIR) + "/scenarios/" + name;
+}
+
+std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
+
+const char* kColliding = R"(name: collide
+duration_s: 400
+avoidance: {action_range_m: 400}
+own_ship: {x_m: 0, y_m: 0, course_deg: 0, speed_mps: 6}
+targets:
+  - {name: TS1, x_m: 4000, y_m: 0, course_deg: 180, speed_mps: 6}
+)";
+
+}  // namespace
+
+TEST_CASE("with no arguments vochart simulates the paper's scenarios into output/", "[cli]") {
+  const fs::path dir = fresh_dir("default");
+  const Run r = vochart("", dir);
+  REQUIRE(r.exit_code == 0);
+  for (const char* name : {"tian2015-scenario1", "tian2015-scenario2"}) {
+    for (const char* file : {"trajectory.csv", "events.json", "summary.json"}) {
+      CHECK(fs::is_regular_file(dir / "output" / name / file));
+    }
+  }
+  const auto summary = nlohmann::json::parse(slurp(dir / "output/tian2015-scenario1/summary.json"));
+  CHECK(summary["scenario"] == "tian2015-scenario1");
+  REQUIRE(summary["targets"].size() == 2);
+  for (const auto& t : summary["targets"]) {
+    CHECK(t["min_distance_m"].get<double>() >= 500.0);
+    CHECK(t["violated"] == false);
+  }
+  CHECK(summary["keyframes"].size() == 4);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("simulate writes into -o and the seed option changes the run", "[cli]") {
+  const fs::path dir = fresh_dir("seed");
+  REQUIRE(vochart("simulate " + scenario("tian2015-scenario1.yaml") + " -o a", dir).exit_code == 0);
+  REQUIRE(vochart("simulate " + scenario("tian2015-scenario1.yaml") + " -o b --seed 1", dir).exit_code == 0);
+  REQUIRE(vochart("simulate " + scenario("tian2015-scenario1.yaml") + " -o c --seed 2", dir).exit_code == 0);
+  const std::string a = slurp(dir / "a/tian2015-scenario1/trajectory.csv");
+  CHECK(a == slurp(dir / "b/tian2015-scenario1/trajectory.csv"));
+  CHECK(a != slurp(dir / "c/tian2015-scenario1/trajectory.csv"));
+  CHECK(nlohmann::json::parse(slurp(dir / "c/tian2015-scenario1/summary.json"))["seed"] == 2);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("--check exits 1 when a distance falls below R, 0 when none does", "[cli][check]") {
+  const fs::path dir = fresh_dir("check");
+  std::ofstream(dir / "collide.yaml") << kColliding;
+  const Run bad = vochart("simulate collide.yaml --check -o out", dir);
+  CHECK(bad.exit_code == 1);
+  CHECK_THAT(bad.err, Contains("check failed") && Contains("TS1"));
+  CHECK(fs::is_regular_file(dir / "out/collide/summary.json"));  // the evidence is written
+  CHECK(vochart("simulate collide.yaml -o out", dir).exit_code == 0);  // without --check
+  CHECK(vochart("simulate " + scenario("tian2015-scenario1.yaml") + " --check -o out", dir).exit_code == 0);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a bad scenario exits 2 with one line per error and writes nothing", "[cli][errors]") {
+  const fs::path dir = fresh_dir("bad");
+  std::ofstream(dir / "bad.yaml") << "name: x\nown_ship: {x_m: 0, y_m: 0, course_deg: 0, speed_mps: -3}\n";
+  const Run r = vochart("simulate " + scenario("tian2015-scenario1.yaml") + " bad.yaml -o out", dir);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Contains("bad.yaml:2:") && Contains("own_ship.speed_mps"));
+  CHECK(lines(r.err) == 2);  // the error, then "nothing was written"
+  CHECK_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("validate reports each file and exits 2 on errors", "[cli][errors]") {
+  const fs::path dir = fresh_dir("validate");
+  CHECK(vochart("validate " + std::string(VOCHART_SOURCE_DIR) + "/scenarios", dir).exit_code == 0);
+  std::ofstream(dir / "empty.yaml") << "";
+  const Run r = vochart("validate empty.yaml", dir);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Contains("empty.yaml: the file is empty"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("usage errors exit 2; help and version exit 0", "[cli]") {
+  const fs::path dir = fresh_dir("usage");
+  const Run unknown = vochart("--frobnicate", dir);
+  CHECK(unknown.exit_code == 2);
+  CHECK(lines(unknown.err) == 1);
+  CHECK(vochart("simulate", dir).exit_code == 2);  // a scenario is required
+  CHECK(vochart("simulate missing.yaml", dir).exit_code == 2);
+  const Run help = vochart("--help", dir);
+  CHECK(help.exit_code == 0);
+  CHECK_THAT(help.out, Contains("simulate") && Contains("validate"));
+  const Run version = vochart("--version", dir);
+  CHECK(version.exit_code == 0);
+  CHECK_THAT(version.out, Contains("vochart 0."));
+  fs::remove_all(dir);
+}
