@@ -17,6 +17,7 @@ packages=(
   fonts-dejavu-core      # the one font every chart uses
   catch2                 # unit tests
   libbenchmark-dev       # benchmarks
+  libxml2-utils          # xmllint: tests check that junit.xml parses
 )
 
 # One dpkg-query for all: packages it does not list, or lists as not installed, are missing.

@@ -11,7 +11,8 @@ struct EmbeddedFile {
   std::string_view text;
 };
 
-/// The paper's scenarios, the embedded default of `vochart` with no arguments.
+/// Every file of scenarios/ (the paper's and the Imazu set), sorted by path: the embedded
+/// default of `vochart` with no arguments.
 const std::vector<EmbeddedFile>& embedded_scenarios();
 
 }  // namespace vochart::cli

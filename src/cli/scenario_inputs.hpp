@@ -19,7 +19,7 @@ struct LoadedScenario {
 /// printed one per line; throws InputError naming how many failed when any did.
 std::vector<LoadedScenario> load_inputs(const std::vector<std::string>& arguments);
 
-/// The embedded paper scenarios.
+/// The embedded scenarios (every file of scenarios/: the paper's two first, then the Imazu set).
 std::vector<LoadedScenario> load_embedded();
 
 /// A folder name for a scenario name that cannot climb out of the output folder: letters,

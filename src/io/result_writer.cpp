@@ -192,6 +192,8 @@ std::string summary_json(const SimResult& r, std::string_view tool_version) {
   return doc.dump(2) + "\n";
 }
 
+std::string parameters_json(const Scenario& scenario) { return scenario_parameters(scenario).dump(2); }
+
 void write_file_atomic(const std::filesystem::path& file, std::string_view content) {
   std::error_code ec;
   if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path(), ec);

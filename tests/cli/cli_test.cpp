@@ -90,7 +90,7 @@ TEST_CASE("simulate writes into -o and the seed option changes the run", "[cli]"
   fs::remove_all(dir);
 }
 
-TEST_CASE("--check exits 1 when a distance falls below R, 0 when none does", "[cli][check]") {
+TEST_CASE("the check option exits 1 when a distance falls below R, 0 when none does", "[cli][check]") {
   const fs::path dir = fresh_dir("check");
   std::ofstream(dir / "collide.yaml") << kColliding;
   const Run bad = vochart("simulate collide.yaml --check -o out", dir);
@@ -123,7 +123,7 @@ TEST_CASE("validate reports each file and exits 2 on errors", "[cli][errors]") {
   fs::remove_all(dir);
 }
 
-TEST_CASE("usage errors exit 2; help and version exit 0", "[cli]") {
+TEST_CASE("usage errors exit 2, help and version exit 0", "[cli]") {
   const fs::path dir = fresh_dir("usage");
   const Run unknown = vochart("--frobnicate", dir);
   CHECK(unknown.exit_code == 2);

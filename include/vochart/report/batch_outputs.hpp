@@ -1,0 +1,35 @@
+#pragma once
+// What a batch writes beside the scenario pages: index.html, summary.json and junit.xml.
+
+#include <string>
+#include <vector>
+
+#include "vochart/report/templates.hpp"
+#include "vochart/sim/result.hpp"
+
+namespace vochart::report {
+
+struct BatchEntry {
+  const SimResult* result = nullptr;
+  std::string origin;              ///< scenario file
+  std::string folder;              ///< output folder of the scenario, relative to the index
+  std::string thumbnail_data_uri;  ///< empty for none
+  double run_time_s = 0.0;         ///< wall time to simulate and render (junit.xml only)
+};
+
+/// The index page: one row per scenario (targets, closest distance / R, violations, verdict,
+/// thumbnail, link to <folder>/index.html).
+std::string render_index_page(const std::vector<BatchEntry>& entries, const Templates& templates,
+                              const std::string& title, const std::string& tool_version);
+
+/// JUnit XML, one testcase per scenario; a failure when a distance fell below R or no
+/// admissible course existed.
+std::string junit_xml(const std::vector<BatchEntry>& entries);
+
+/// Per scenario: name, file, verdict, closest distance per target; deterministic.
+std::string batch_summary_json(const std::vector<BatchEntry>& entries, const std::string& tool_version);
+
+/// Escapes & < > " ' for XML text and attributes.
+std::string xml_escape(std::string_view text);
+
+}  // namespace vochart::report

@@ -1,0 +1,37 @@
+#pragma once
+// The words of a report, generated from the recorded events: key-frame captions, the timeline,
+// the verdict. Plain text (HTML escaping happens in the templates).
+
+#include <string>
+#include <vector>
+
+#include "vochart/sim/result.hpp"
+
+namespace vochart::report {
+
+/// "(b) t = 118 s: the own ship starts to alter course to starboard for TS1".
+std::string keyframe_caption(const SimResult& result, const KeyFrame& keyframe);
+
+struct TimelineEntry {
+  double t_s = 0.0;
+  std::string kind;  ///< events.json kind, e.g. "cpa"
+  std::string text;  ///< a sentence, e.g. "passes TS1 at 978 m (CPA)"
+};
+
+/// One entry per event, in time order.
+std::vector<TimelineEntry> timeline(const SimResult& result);
+
+struct Verdict {
+  bool pass = true;
+  std::string text;  ///< e.g. "pass: every target passed outside its safety circle; closest TS2 505 m (R 500 m)"
+};
+
+Verdict verdict(const SimResult& result);
+
+/// "%03.1f°" course text, e.g. "053.2°".
+std::string course_text(double course_deg);
+
+/// Seconds as "118 s" below ten minutes, else "12 min 05 s".
+std::string time_text(double t_s);
+
+}  // namespace vochart::report

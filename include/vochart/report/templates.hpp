@@ -1,0 +1,20 @@
+#pragma once
+// The report templates: the copies in templates/ compiled into the binary, or a folder given
+// with --templates that holds files of the same names.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace vochart::report {
+
+struct Templates {
+  std::string scenario_page;  ///< scenario.html.mustache
+  std::string index_page;     ///< index.html.mustache
+  std::string style;          ///< style.css, inlined into every page
+};
+
+/// The embedded templates, or those in `folder` (each file must exist; InputError otherwise).
+Templates load_templates(const std::optional<std::filesystem::path>& folder);
+
+}  // namespace vochart::report

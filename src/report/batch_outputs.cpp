@@ -1,0 +1,145 @@
+#include "vochart/report/batch_outputs.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "report/mustache.hpp"
+#include "vochart/report/narrative.hpp"
+
+namespace vochart::report {
+
+namespace {
+
+// Index of the target passed closest relative to its radius.
+std::size_t tightest(const SimResult& r) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < r.outcomes.size(); ++i) {
+    if (r.outcomes[i].min_distance_m / r.scenario.targets[i].radius_m <
+        r.outcomes[best].min_distance_m / r.scenario.targets[best].radius_m) {
+      best = i;
+    }
+  }
+  return best;
+}
+
+std::string violations_text(const SimResult& r) {
+  std::string out;
+  for (std::size_t i = 0; i < r.outcomes.size(); ++i) {
+    if (r.outcomes[i].violated) out += (out.empty() ? "" : ", ") + r.scenario.targets[i].name;
+  }
+  bool empty_set = false;
+  for (const Event& e : r.events) empty_set |= e.kind == EventKind::NoAdmissibleStart;
+  if (empty_set) out += std::string(out.empty() ? "" : "; ") + "no admissible course";
+  return out.empty() ? "none" : out;
+}
+
+}  // namespace
+
+std::string xml_escape(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string render_index_page(const std::vector<BatchEntry>& entries, const Templates& templates,
+                              const std::string& title, const std::string& tool_version) {
+  std::size_t failed = 0;
+  Data rows{Data::type::list};
+  for (const BatchEntry& e : entries) {
+    const SimResult& r = *e.result;
+    const Verdict v = verdict(r);
+    failed += v.pass ? 0 : 1;
+    Data row;
+    row.set("name", r.scenario.name);
+    row.set("title", r.scenario.title);
+    row.set("href", e.folder + "/index.html");
+    row.set("targets", std::to_string(r.scenario.targets.size()));
+    if (r.outcomes.empty()) {
+      row.set("closest", "–");
+    } else {
+      const std::size_t i = tightest(r);
+      row.set("closest", fmt::format("{} {:.0f} / {:.0f} m", r.scenario.targets[i].name,
+                                     r.outcomes[i].min_distance_m, r.scenario.targets[i].radius_m));
+    }
+    row.set("violations", violations_text(r));
+    row.set("verdict_class", v.pass ? "pass" : "fail");
+    row.set("verdict_word", v.pass ? "pass" : "fail");
+    if (!e.thumbnail_data_uri.empty()) row.set("thumbnail", e.thumbnail_data_uri);
+    rows.push_back(row);
+  }
+  Data data;
+  data.set("style", templates.style);
+  data.set("title", title);
+  data.set("tool_version", tool_version);
+  data.set("count", std::to_string(entries.size()));
+  data.set("failed", std::to_string(failed));
+  data.set("verdict", failed == 0 ? "pass: every scenario kept every target outside R"
+                                  : fmt::format("fail: {} of {} scenarios failed", failed, entries.size()));
+  data.set("verdict_class", failed == 0 ? "pass" : "fail");
+  data.set("scenarios", rows);
+  return render_template(templates.index_page, data, "index.html.mustache");
+}
+
+std::string junit_xml(const std::vector<BatchEntry>& entries) {
+  std::size_t failures = 0;
+  double total = 0.0;
+  std::string cases;
+  for (const BatchEntry& e : entries) {
+    const SimResult& r = *e.result;
+    const Verdict v = verdict(r);
+    total += e.run_time_s;
+    cases += fmt::format("    <testcase classname=\"vochart.scenario\" name=\"{}\" file=\"{}\" time=\"{:.3f}\"",
+                         xml_escape(r.scenario.name), xml_escape(e.origin), e.run_time_s);
+    if (v.pass) {
+      cases += fmt::format(">\n      <system-out>{}</system-out>\n    </testcase>\n", xml_escape(v.text));
+    } else {
+      ++failures;
+      cases += fmt::format(">\n      <failure message=\"{}\" type=\"safety\">{}</failure>\n    </testcase>\n",
+                           xml_escape(v.text), xml_escape(violations_text(r)));
+    }
+  }
+  return fmt::format(
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      "<testsuites name=\"vochart\" tests=\"{0}\" failures=\"{1}\" time=\"{2:.3f}\">\n"
+      "  <testsuite name=\"vochart scenarios\" tests=\"{0}\" failures=\"{1}\" errors=\"0\" time=\"{2:.3f}\">\n"
+      "{3}  </testsuite>\n</testsuites>\n",
+      entries.size(), failures, total, cases);
+}
+
+std::string batch_summary_json(const std::vector<BatchEntry>& entries, const std::string& tool_version) {
+  nlohmann::ordered_json scenarios = nlohmann::ordered_json::array();
+  std::size_t failed = 0;
+  for (const BatchEntry& e : entries) {
+    const SimResult& r = *e.result;
+    const Verdict v = verdict(r);
+    failed += v.pass ? 0 : 1;
+    nlohmann::ordered_json targets = nlohmann::ordered_json::array();
+    for (std::size_t i = 0; i < r.outcomes.size(); ++i) {
+      targets.push_back({{"name", r.scenario.targets[i].name},
+                         {"min_distance_m", std::round(r.outcomes[i].min_distance_m * 1000.0) / 1000.0},
+                         {"radius_m", r.scenario.targets[i].radius_m},
+                         {"violated", r.outcomes[i].violated}});
+    }
+    scenarios.push_back({{"scenario", r.scenario.name}, {"file", e.origin}, {"folder", e.folder},
+                         {"seed", r.scenario.seed}, {"verdict", v.pass ? "pass" : "fail"},
+                         {"verdict_text", v.text}, {"targets", targets}});
+  }
+  const nlohmann::ordered_json doc{{"tool", {{"name", "vochart"}, {"version", tool_version}}},
+                                   {"scenarios_total", entries.size()},
+                                   {"scenarios_failed", failed},
+                                   {"scenarios", scenarios}};
+  return doc.dump(2) + "\n";
+}
+
+}  // namespace vochart::report

@@ -1,0 +1,30 @@
+#pragma once
+// Rendering with kainjow-mustache, private to report/: a template that does not parse is an
+// InputError naming it.
+
+#include <kainjow/mustache.hpp>
+#include <string>
+
+#include "vochart/core/errors.hpp"
+
+namespace vochart::report {
+
+using Data = kainjow::mustache::data;
+
+inline std::string render_template(const std::string& text, const Data& data, const char* name) {
+  kainjow::mustache::mustache tmpl{text};
+  if (!tmpl.is_valid()) throw InputError(std::string("template ") + name + ": " + tmpl.error_message());
+  std::string out = tmpl.render(data);
+  if (!tmpl.is_valid()) throw InputError(std::string("template ") + name + ": " + tmpl.error_message());
+  return out;
+}
+
+/// A Mustache list from a range, each element turned into Data by `f`.
+template <class Range, class F>
+Data list_of(const Range& range, F f) {
+  Data list{Data::type::list};
+  for (const auto& x : range) list.push_back(f(x));
+  return list;
+}
+
+}  // namespace vochart::report

@@ -1,0 +1,164 @@
+#include "vochart/report/narrative.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "vochart/core/angles.hpp"
+
+namespace vochart::report {
+
+namespace {
+
+const std::string& name_of(const SimResult& r, std::size_t target) {
+  return r.scenario.targets[target].name;
+}
+
+std::string names(const SimResult& r, const std::vector<std::size_t>& targets) {
+  std::string out;
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    if (i > 0) out += i + 1 == targets.size() ? " and " : ", ";
+    out += name_of(r, targets[i]);
+  }
+  return out;
+}
+
+// Targets whose widened arcs hold the current course while the own ship acts: those it acts for.
+std::vector<std::size_t> acting_for(const SimResult& r, const Instant& in) {
+  std::vector<std::size_t> out;
+  const AvoidanceSettings& a = r.scenario.avoidance;
+  if (!in.decision.acting(a.action_tolerance_deg)) return out;
+  for (std::size_t i = 0; i < in.decision.targets.size(); ++i) {
+    const TargetAssessment& t = in.decision.targets[i];
+    if (t.considered && t.colliding.contains_within(in.decision.course_deg, a.margin_deg)) out.push_back(i);
+  }
+  return out;
+}
+
+std::string closest_list(const SimResult& r) {
+  std::string out;
+  for (std::size_t i = 0; i < r.outcomes.size(); ++i) {
+    out += fmt::format("{}{} {:.0f} m", i == 0 ? "" : ", ", name_of(r, i), r.outcomes[i].min_distance_m);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string course_text(double course_deg) {
+  const double c = std::round(wrap_360(course_deg) * 10.0) / 10.0;
+  return fmt::format("{:05.1f}°", c >= 360.0 ? 0.0 : c);
+}
+
+std::string time_text(double t_s) {
+  const long total = std::lround(t_s);
+  if (total < 600) return fmt::format("{} s", total);
+  return fmt::format("{} min {:02d} s", total / 60, total % 60);
+}
+
+std::string keyframe_caption(const SimResult& r, const KeyFrame& k) {
+  const Instant& in = r.instants[k.instant];
+  std::string head = fmt::format("({}) t = {}: ", k.label, time_text(k.t_s));
+  const std::vector<std::size_t> acting = acting_for(r, in);
+  const std::string acting_text =
+      acting.empty() ? "" : fmt::format("; acting for {}", names(r, acting));
+
+  if (k.reason == "start") {
+    return head + fmt::format("the ships start on their given courses and speeds; own ship {} at {:.1f} kn",
+                              course_text(in.own.course_deg), r.scenario.own_ship.speed_mps / (1852.0 / 3600.0));
+  }
+  if (k.reason.rfind("first action for ", 0) == 0 && !r.manoeuvres.empty()) {
+    const ManoeuvreEpisode& m = r.manoeuvres.front();
+    return head + fmt::format("the own ship starts to alter course to {} for {} (ψd {})",
+                              m.turn > 0 ? "starboard" : "port",
+                              m.causes.empty() ? k.reason.substr(17) : names(r, m.causes),
+                              course_text(in.decision.demanded_course_deg));
+  }
+  if (k.reason.rfind("clear of ", 0) == 0 && k.reason != "clear of all targets") {
+    const std::string target = k.reason.substr(9);
+    std::string text = head + "the own ship is clear of " + target;
+    for (std::size_t i = 0; i < r.outcomes.size(); ++i) {
+      if (name_of(r, i) == target) text += fmt::format(" (closest {:.0f} m)", r.outcomes[i].min_distance_m);
+    }
+    return text + (acting.empty() ? "" : fmt::format(" and still acts for {}", names(r, acting)));
+  }
+  if (k.reason.rfind("at CPA with ", 0) == 0) {
+    return head + "the own ship at its CPA with " + k.reason.substr(12) + acting_text;
+  }
+  if (k.reason == "clear of all targets") {
+    return head + "the own ship is clear of all targets; closest " + closest_list(r);
+  }
+  if (k.reason == "end of run") {
+    return head + "end of the run; closest " + closest_list(r) + acting_text;
+  }
+  if (k.reason == "closest approach, no action") {
+    return head + "closest approach; the own ship never had to act";
+  }
+  return head + fmt::format("own ship on {}, ψd {}", course_text(in.own.course_deg),
+                            course_text(in.decision.demanded_course_deg)) + acting_text;
+}
+
+std::vector<TimelineEntry> timeline(const SimResult& r) {
+  std::vector<TimelineEntry> out;
+  for (const Event& e : r.events) {
+    const std::string target = e.target ? name_of(r, *e.target) : "";
+    std::string text;
+    switch (e.kind) {
+      case EventKind::ManoeuvreStart:
+        text = fmt::format("the own ship starts to alter course (ψd {})", course_text(e.value));
+        for (const ManoeuvreEpisode& m : r.manoeuvres) {
+          if (m.start_s == e.t_s) {
+            text = fmt::format("the own ship starts to alter course to {} (ψd {})",
+                               m.turn > 0 ? "starboard" : "port", course_text(e.value));
+          }
+        }
+        break;
+      case EventKind::ActionFor: text = fmt::format("acts for {} (ψd {})", target, course_text(e.value)); break;
+      case EventKind::ManoeuvreEnd: text = fmt::format("steadies on {}", course_text(e.value)); break;
+      case EventKind::ConflictStart: text = target + " on a collision course (own velocity inside its VO)"; break;
+      case EventKind::ConflictEnd: text = target + " no longer on a collision course"; break;
+      case EventKind::Cpa: text = fmt::format("passes {} at its CPA, {:.0f} m", target, e.value); break;
+      case EventKind::ViolationStart:
+        text = fmt::format("inside the safety circle of {} (R = {:.0f} m)", target, r.scenario.targets[*e.target].radius_m);
+        break;
+      case EventKind::ViolationEnd: text = "leaves the safety circle of " + target; break;
+      case EventKind::NoAdmissibleStart: text = "no admissible course: steers for the largest least DCPA"; break;
+      case EventKind::NoAdmissibleEnd: text = "an admissible course exists again"; break;
+    }
+    out.push_back({e.t_s, event_kind_name(e.kind), std::move(text)});
+  }
+  return out;
+}
+
+Verdict verdict(const SimResult& r) {
+  Verdict v;
+  std::size_t closest = 0;
+  double closest_ratio = INFINITY;
+  std::vector<std::size_t> violated;
+  for (std::size_t i = 0; i < r.outcomes.size(); ++i) {
+    const double ratio = r.outcomes[i].min_distance_m / r.scenario.targets[i].radius_m;
+    if (ratio < closest_ratio) closest_ratio = ratio, closest = i;
+    if (r.outcomes[i].violated) violated.push_back(i);
+  }
+  double no_admissible_s = 0.0;
+  for (const Instant& in : r.instants) no_admissible_s += in.decision.admissible_empty ? r.scenario.control_period_s : 0.0;
+  v.pass = !r.any_violation();
+  if (r.outcomes.empty()) {
+    v.text = "pass: no targets";
+    return v;
+  }
+  const std::string closest_text = fmt::format("closest {} {:.0f} m (R {:.0f} m)", name_of(r, closest),
+                                               r.outcomes[closest].min_distance_m,
+                                               r.scenario.targets[closest].radius_m);
+  if (v.pass) {
+    v.text = "pass: every target passed outside its safety circle; " + closest_text;
+  } else {
+    v.text = "fail: ";
+    if (!violated.empty()) v.text += "inside the safety circle of " + names(r, violated) + "; ";
+    if (no_admissible_s > 0.0) v.text += fmt::format("no admissible course for {:.1f} s; ", no_admissible_s);
+    v.text += closest_text;
+  }
+  return v;
+}
+
+}  // namespace vochart::report

@@ -1,0 +1,168 @@
+#include "vochart/report/scenario_page.hpp"
+
+#include <fmt/format.h>
+
+#include "report/mustache.hpp"
+#include "vochart/core/units.hpp"
+#include "vochart/io/result_writer.hpp"
+#include "vochart/report/narrative.hpp"
+
+namespace vochart::report {
+
+namespace {
+
+std::string fixed(double x, int decimals) { return fmt::format("{:.{}f}", x, decimals); }
+
+Data ship_row(const std::string& name, const std::string& kind, const ShipSpec& s,
+              const std::string& radius) {
+  Data row;
+  row.set("name", name);
+  row.set("kind", kind);
+  row.set("x_m", fixed(s.position_m.x(), 2));
+  row.set("y_m", fixed(s.position_m.y(), 2));
+  row.set("course_deg", fixed(s.course_deg, 2));
+  row.set("speed_mps", fixed(s.speed_mps, 2));
+  row.set("speed_kn", fixed(mps_to_knots(s.speed_mps), 1));
+  row.set("radius_m", radius);
+  return row;
+}
+
+Data parameter(const std::string& name, const std::string& value, const std::string& unit,
+               const std::string& meaning) {
+  Data row;
+  row.set("name", name);
+  row.set("value", value);
+  row.set("unit", unit);
+  row.set("meaning", meaning);
+  return row;
+}
+
+Data parameters(const Scenario& s) {
+  const ShipDynamics& d = s.own_model.dynamics;
+  const AutopilotGains& g = s.own_model.autopilot;
+  const AvoidanceSettings& a = s.avoidance;
+  Data list{Data::type::list};
+  list.push_back(parameter("own-ship model", s.own_model.preset, "", s.own_model.description));
+  list.push_back(parameter("K", fixed(d.nomoto_gain_per_s, 3), "1/s", "Nomoto turning ability"));
+  list.push_back(parameter("T", fixed(d.nomoto_time_constant_s, 3), "s", "Nomoto turning lag"));
+  list.push_back(parameter("τ", fixed(d.steering_time_constant_s, 2), "s", "steering gear time constant"));
+  list.push_back(parameter("rudder limit", fixed(d.rudder_limit_deg, 1), "°", "|δ| and |δd| bound"));
+  list.push_back(parameter("KP / KI / KD", fmt::format("{} / {} / {}", g.kp, g.ki, g.kd), "°/°",
+                           "incremental PID autopilot (paper eq. 2)"));
+  list.push_back(parameter("policy", "nearest-current", "", "admissible course nearest the current one (paper)"));
+  list.push_back(parameter("margin", fixed(a.margin_deg, 2), "°", "kept from every forbidden arc"));
+  list.push_back(parameter("action range", a.action_range_m ? fixed(*a.action_range_m, 0) : "off", "m",
+                           "targets farther away are ignored"));
+  list.push_back(parameter("TCPA horizon", a.tcpa_horizon_s ? fixed(*a.tcpa_horizon_s, 0) : "off", "s",
+                           "truncated VO: conflict only if TCPA ≤ horizon"));
+  list.push_back(parameter("h / Δc", fmt::format("{} / {}", s.step_s, s.control_period_s), "s",
+                           "RK4 step / control period"));
+  list.push_back(parameter("duration", fixed(s.duration_s, 0), "s", "simulated time"));
+  return list;
+}
+
+Data figure(const Figure& f) {
+  Data d;
+  d.set("src", f.data_uri);
+  d.set("caption", f.caption);
+  return d;
+}
+
+std::string optional_fixed(const std::optional<double>& x, int decimals) {
+  return x ? fixed(*x, decimals) : "–";
+}
+
+}  // namespace
+
+std::string data_uri(std::string_view mime, std::string_view bytes) {
+  static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out = "data:" + std::string(mime) + ";base64,";
+  out.reserve(out.size() + (bytes.size() + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    const unsigned v = static_cast<unsigned char>(bytes[i]) << 16 |
+                       static_cast<unsigned char>(bytes[i + 1]) << 8 | static_cast<unsigned char>(bytes[i + 2]);
+    for (int shift : {18, 12, 6, 0}) out += kAlphabet[(v >> shift) & 63];
+  }
+  if (i < bytes.size()) {
+    unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
+    if (i + 1 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 1]) << 8;
+    out += kAlphabet[(v >> 18) & 63];
+    out += kAlphabet[(v >> 12) & 63];
+    out += i + 1 < bytes.size() ? kAlphabet[(v >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+std::string render_scenario_page(const ScenarioPage& page, const Templates& templates) {
+  const SimResult& r = *page.result;
+  const Scenario& s = r.scenario;
+  const Verdict v = verdict(r);
+  Data data;
+  data.set("style", templates.style);
+  data.set("tool_version", page.tool_version);
+  data.set("title", s.title);
+  data.set("description", s.description);
+  data.set("source", s.source);
+  data.set("verdict", v.text);
+  data.set("verdict_class", v.pass ? "pass" : "fail");
+  data.set("seed", std::to_string(s.seed));
+  data.set("origin", page.origin);
+  data.set("noise_mean_deg", fmt::format("{}", s.noise.mean_deg));
+  data.set("noise_std_deg", fmt::format("{}", s.noise.stddev_deg));
+  data.set("instants", std::to_string(r.instants.size()));
+  data.set("control_period_s", fmt::format("{}", s.control_period_s));
+
+  Data ships{Data::type::list};
+  ships.push_back(ship_row(s.own_ship.name, "own ship", s.own_ship, "–"));
+  for (const TargetSpec& t : s.targets) {
+    ships.push_back(ship_row(t.name, t.is_static ? "static target" : "target ship", t, fixed(t.radius_m, 0)));
+  }
+  data.set("ships", ships);
+  data.set("parameters", parameters(s));
+
+  Data keyframes{Data::type::list};
+  for (std::size_t i = 0; i < r.keyframes.size() && i < page.keyframes.size(); ++i) {
+    Data k = figure(page.keyframes[i]);
+    k.set("label", std::string(1, r.keyframes[i].label));
+    keyframes.push_back(k);
+  }
+  data.set("keyframes", keyframes);
+  if (page.composite) data.set("composite", figure(*page.composite));
+  data.set("plots", list_of(page.plots, figure));
+  if (page.spacetime) data.set("spacetime", figure(*page.spacetime));
+
+  data.set("timeline", list_of(timeline(r), [](const TimelineEntry& e) {
+    Data d;
+    d.set("t_s", fixed(e.t_s, 1));
+    d.set("kind", e.kind);
+    d.set("text", e.text);
+    return d;
+  }));
+  Data outcomes{Data::type::list};
+  for (std::size_t i = 0; i < r.outcomes.size(); ++i) {
+    const TargetOutcome& o = r.outcomes[i];
+    Data d;
+    d.set("name", s.targets[i].name);
+    d.set("min_distance_m", fixed(o.min_distance_m, 0));
+    d.set("t_min_distance_s", fixed(o.t_min_distance_s, 1));
+    d.set("cpa_time_s", optional_fixed(o.cpa_time_s, 1));
+    d.set("cpa_distance_m", optional_fixed(o.cpa_distance_m, 0));
+    d.set("radius_m", fixed(s.targets[i].radius_m, 0));
+    d.set("violated", o.violated ? "yes" : "no");
+    d.set("row_class", o.violated ? "violated" : "");
+    outcomes.push_back(d);
+  }
+  data.set("outcomes", outcomes);
+  data.set("files", list_of(page.files, [](const Link& l) {
+    Data d;
+    d.set("label", l.label);
+    d.set("href", l.href);
+    return d;
+  }));
+  data.set("parameters_json", io::parameters_json(s));
+  return render_template(templates.scenario_page, data, "scenario.html.mustache");
+}
+
+}  // namespace vochart::report
