@@ -18,6 +18,7 @@ packages=(
   catch2                 # unit tests
   libbenchmark-dev       # benchmarks
   libxml2-utils          # xmllint: tests check that junit.xml parses
+  chromium               # the browser test opens a report headless
 )
 
 # One dpkg-query for all: packages it does not list, or lists as not installed, are missing.

@@ -18,6 +18,84 @@ endfunction()
 vochart_library(vochart_core DIRS core geometry model avoidance sim PUBLIC_DEPS Eigen3::Eigen)
 vochart_library(vochart_io DIRS io PUBLIC_DEPS vochart_core PRIVATE_DEPS yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
 
+# --- chart + Cairo render (issue 3): vochart_chart (no Cairo) and vochart_render_cairo -------
+# (owned by the chart work; keep Cairo/libdeflate PRIVATE to the render library)
+# The palettes are data: data/*.json is turned into a C++ table at configure time (string(JSON)),
+# so the binary needs no file at run time and no JSON parser; editing a palette re-configures.
+set(VOCHART_PALETTE_FILES ${PROJECT_SOURCE_DIR}/data/s52-palettes.json ${PROJECT_SOURCE_DIR}/data/print-palette.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${VOCHART_PALETTE_FILES})
+set(palette_rows "")
+foreach(palette_file IN LISTS VOCHART_PALETTE_FILES)
+  file(READ ${palette_file} palette_json)
+  string(JSON palette_count LENGTH "${palette_json}" palettes)
+  math(EXPR palette_last "${palette_count} - 1")
+  foreach(p RANGE ${palette_last})
+    string(JSON palette_name MEMBER "${palette_json}" palettes ${p})
+    string(JSON token_count LENGTH "${palette_json}" palettes ${palette_name})
+    math(EXPR token_last "${token_count} - 1")
+    foreach(t RANGE ${token_last})
+      string(JSON token MEMBER "${palette_json}" palettes ${palette_name} ${t})
+      string(JSON hex GET "${palette_json}" palettes ${palette_name} ${token})
+      string(APPEND palette_rows "    {\"${palette_name}\", \"${token}\", \"${hex}\"},\n")
+    endforeach()
+  endforeach()
+endforeach()
+set(palette_cpp ${CMAKE_CURRENT_BINARY_DIR}/chart_palette_table.cpp)
+file(CONFIGURE OUTPUT ${palette_cpp} CONTENT "// Generated from data/*.json by src/CMakeLists.txt; do not edit.
+#include \"chart/palette_table.hpp\"
+
+namespace vochart::chart::detail {
+
+std::span<const PaletteRow> palette_rows() {
+  static const PaletteRow rows[] = {
+${palette_rows}  };
+  return rows;
+}
+
+}  // namespace vochart::chart::detail
+" @ONLY)
+vochart_library(vochart_chart DIRS chart PUBLIC_DEPS vochart_core PRIVATE_DEPS fmt::fmt)
+target_sources(vochart_chart PRIVATE ${palette_cpp})
+target_include_directories(vochart_chart PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+vochart_library(vochart_render_cairo DIRS render PUBLIC_DEPS vochart_chart
+                PRIVATE_DEPS PkgConfig::CAIRO PkgConfig::LIBDEFLATE)
+target_include_directories(vochart_render_cairo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# --- end chart ----------------------------------------------------------------------------------
+
+# --- space-time 3D view (issue 5): vochart_scene3d (no GL) and vochart_render_gl -------------------
+# The scene description needs no GL; only vochart_render_gl sees OSMesa (linked privately).
+vochart_library(vochart_scene3d DIRS scene3d PUBLIC_DEPS vochart_core)
+
+# OSMesa is optional (Drake's optional engine): without it a stub throws a clear InputError and
+# kHasOsmesa is false. Sources are listed, not globbed, because the two backends exclude each other.
+set(VOCHART_HAS_OSMESA OFF)
+if(VOCHART_WITH_OSMESA)
+  pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+  if(OSMESA_FOUND)
+    set(VOCHART_HAS_OSMESA ON)
+  else()
+    message(WARNING "VOCHART_WITH_OSMESA is ON but pkg-config finds no osmesa: "
+                    "the 3D space-time view will be unavailable")
+  endif()
+endif()
+set(VOCHART_HAS_OSMESA ${VOCHART_HAS_OSMESA} CACHE INTERNAL "whether vochart_render_gl has a GL backend")
+set(render_gl_dir ${CMAKE_CURRENT_SOURCE_DIR}/render3d)
+set(render_gl_sources ${render_gl_dir}/image.cpp ${render_gl_dir}/stroke_font.cpp ${render_gl_dir}/spacetime.cpp)
+if(VOCHART_HAS_OSMESA)
+  list(APPEND render_gl_sources ${render_gl_dir}/osmesa_context.cpp ${render_gl_dir}/offscreen_renderer.cpp
+       ${render_gl_dir}/gl_world.cpp ${render_gl_dir}/gl_overlay.cpp)
+else()
+  list(APPEND render_gl_sources ${render_gl_dir}/unavailable_backend.cpp)
+endif()
+add_library(vochart_render_gl STATIC ${render_gl_sources})
+# The supersampling box filter and PNG filters are per-pixel loops that -O2 leaves scalar.
+set_source_files_properties(${render_gl_dir}/image.cpp PROPERTIES COMPILE_OPTIONS -O3)
+target_include_directories(vochart_render_gl PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_compile_definitions(vochart_render_gl PUBLIC VOCHART_HAS_OSMESA=$<BOOL:${VOCHART_HAS_OSMESA}>)
+target_link_libraries(vochart_render_gl PUBLIC vochart_scene3d PRIVATE vochart_warnings PkgConfig::LIBDEFLATE)
+if(VOCHART_HAS_OSMESA)
+  target_link_libraries(vochart_render_gl PRIVATE PkgConfig::OSMESA)
+endif()
 # --- end space-time -----------------------------------------------------------------------------
 
 # Files compiled into the binary, so that `vochart` works from any folder: the paper's
@@ -54,7 +132,7 @@ file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_library(vochart_cli STATIC ${cli_sources} ${embedded_cpp})
 target_include_directories(vochart_cli PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(vochart_cli PRIVATE VOCHART_VERSION="${PROJECT_VERSION}")
-target_link_libraries(vochart_cli PUBLIC vochart_io vochart_report  PRIVATE vochart_warnings CLI11::CLI11 fmt::fmt
+target_link_libraries(vochart_cli PUBLIC vochart_io vochart_report vochart_render_cairo vochart_render_gl PRIVATE vochart_warnings CLI11::CLI11 fmt::fmt
                       nlohmann_json::nlohmann_json)
 
 add_executable(vochart main.cpp)

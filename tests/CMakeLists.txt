@@ -10,8 +10,9 @@ function(vochart_test_suite name)
   target_compile_definitions(tests_${name} PRIVATE
     VOCHART_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VOCHART_BINARY="$<TARGET_FILE:vochart>")
   target_link_libraries(tests_${name} PRIVATE ${ARG_LIBS} Catch2::Catch2WithMain vochart_warnings)
-  if(name STREQUAL "cli")
-    add_dependencies(tests_${name} vochart)  # the CLI tests run the real binary
+  target_compile_definitions(tests_${name} PRIVATE VOCHART_BUILD_DIR="${PROJECT_BINARY_DIR}")
+  if(name STREQUAL "cli" OR name STREQUAL "browser")
+    add_dependencies(tests_${name} vochart)  # these run the real binary
   endif()
   catch_discover_tests(tests_${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600)
 endfunction()
@@ -23,6 +24,18 @@ vochart_test_suite(sim LIBS vochart_io)
 vochart_test_suite(io LIBS vochart_io)
 vochart_test_suite(report LIBS vochart_report)
 vochart_test_suite(cli LIBS vochart_io nlohmann_json::nlohmann_json)
+vochart_test_suite(browser LIBS nlohmann_json::nlohmann_json)
+# --- chart + render tests (issue 3) ---
+vochart_test_suite(chart LIBS vochart_chart vochart_io nlohmann_json::nlohmann_json)
+vochart_test_suite(render LIBS vochart_render_cairo vochart_io PkgConfig::LIBDEFLATE)
+# --- end chart ---
+# --- space-time tests (issue 5) ---
+vochart_test_suite(scene3d LIBS vochart_scene3d vochart_io)
+# GL tests compile only when VOCHART_HAS_OSMESA (see the #if in each file); the rest always run.
+vochart_test_suite(render3d LIBS vochart_render_gl vochart_io PkgConfig::LIBDEFLATE)
+# A developer's preview: vochart_spacetime_preview scenario.yaml out.png [azimuth elevation w h]
+add_executable(vochart_spacetime_preview ${CMAKE_CURRENT_SOURCE_DIR}/render3d/tools/spacetime_preview.cpp)
+target_link_libraries(vochart_spacetime_preview PRIVATE vochart_render_gl vochart_io vochart_warnings)
 # --- end space-time ---
 
 # The core must never see rendering, YAML or templates (STYLE.md): grep its headers and sources.

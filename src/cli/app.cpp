@@ -4,6 +4,8 @@
 
 #include <iostream>
 
+#include "cli/render_command.hpp"
+#include "cli/report_command.hpp"
 #include "cli/simulate_command.hpp"
 #include "vochart/core/check.hpp"
 #include "vochart/core/errors.hpp"
@@ -24,7 +26,8 @@ int validate(const std::vector<std::string>& files) {
 
 int run(int argc, char** argv) {
   CLI::App app{"vochart: velocity-obstacle ship encounters as ECDIS-like figures and reports.\n"
-               "With no arguments: simulate the paper's scenarios (embedded) into output/."};
+               "With no arguments: reports for every embedded scenario (the paper's two and the Imazu set)\n"
+               "in output/, with output/index.html."};
   app.set_version_flag("--version", std::string("vochart ") + tool_version());
   app.require_subcommand(0, 1);
 
@@ -40,6 +43,13 @@ int run(int argc, char** argv) {
   std::vector<std::string> validate_files;
   auto* validate_cmd = app.add_subcommand("validate", "Check scenario files; print one line per error");
   validate_cmd->add_option("scenarios", validate_files, "Scenario files or folders")->required();
+
+  RenderCommandOptions render_options;
+  auto* render_cmd = add_render_subcommand(app, render_options);
+  ReportOptions report_options;
+  auto* report_cmd = add_report_subcommand(app, report_options);
+  ReportOptions batch_options;
+  auto* batch_cmd = add_batch_subcommand(app, batch_options);
 
   try {
     app.parse(argc, argv);
@@ -58,7 +68,10 @@ int run(int argc, char** argv) {
       return run_simulate(load_inputs(files), sim);
     }
     if (validate_cmd->parsed()) return validate(validate_files);
-    return run_simulate(load_embedded(), SimulateOptions{});
+    if (render_cmd->parsed()) return run_render(render_options);
+    if (report_cmd->parsed()) return run_report(report_options);
+    if (batch_cmd->parsed()) return run_batch(load_inputs(batch_options.scenarios), batch_options);
+    return run_batch(load_embedded(), ReportOptions{});
   } catch (const InputError& e) {
     std::cerr << "vochart: error: " << e.what() << "\n";
     return kExitUsage;

@@ -173,10 +173,6 @@ std::string summary_json(const SimResult& r, std::string_view tool_version) {
                        {"cpa_time_s", optional_number(o.cpa_time_s)},
                        {"cpa_distance_m", optional_number(o.cpa_distance_m)}});
   }
-  double no_admissible_s = 0.0;
-  for (const Instant& in : r.instants) {
-    if (in.decision.admissible_empty) no_admissible_s += s.control_period_s;
-  }
   const ordered_json doc{
       {"scenario", s.name},
       {"title", s.title},
@@ -185,7 +181,7 @@ std::string summary_json(const SimResult& r, std::string_view tool_version) {
       {"verdict", r.any_violation() ? "fail" : "pass"},
       {"targets", targets},
       {"manoeuvres", r.manoeuvres.size()},
-      {"no_admissible_s", rounded(no_admissible_s, 1)},
+      {"no_admissible_s", rounded(r.no_admissible_s, 1)},
       {"keyframes", keyframes(r)},
       {"parameters", scenario_parameters(s)},
   };

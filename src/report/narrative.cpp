@@ -140,8 +140,6 @@ Verdict verdict(const SimResult& r) {
     if (ratio < closest_ratio) closest_ratio = ratio, closest = i;
     if (r.outcomes[i].violated) violated.push_back(i);
   }
-  double no_admissible_s = 0.0;
-  for (const Instant& in : r.instants) no_admissible_s += in.decision.admissible_empty ? r.scenario.control_period_s : 0.0;
   v.pass = !r.any_violation();
   if (r.outcomes.empty()) {
     v.text = "pass: no targets";
@@ -155,7 +153,7 @@ Verdict verdict(const SimResult& r) {
   } else {
     v.text = "fail: ";
     if (!violated.empty()) v.text += "inside the safety circle of " + names(r, violated) + "; ";
-    if (no_admissible_s > 0.0) v.text += fmt::format("no admissible course for {:.1f} s; ", no_admissible_s);
+    if (r.no_admissible_s > 0.0) v.text += fmt::format("no admissible course for {:.1f} s; ", r.no_admissible_s);
     v.text += closest_text;
   }
   return v;

@@ -182,6 +182,10 @@ const char* event_kind_name(EventKind kind) {
 
 void derive_events(SimResult& r) {
   if (r.instants.empty()) return;
+  r.no_admissible_s = 0.0;
+  for (const Instant& in : r.instants) {
+    if (in.decision.admissible_empty) r.no_admissible_s += r.scenario.control_period_s;
+  }
   derive_manoeuvres(r);
   for (std::size_t i = 0; i < r.scenario.targets.size(); ++i) derive_target_events(r, i);
   add_span_events(r, debounced_spans(r.instants, [&](std::size_t k) {

@@ -113,10 +113,7 @@ bool SimResult::any_violation() const {
   for (const TargetOutcome& o : outcomes) {
     if (o.violated) return true;
   }
-  for (const Event& e : events) {
-    if (e.kind == EventKind::NoAdmissibleStart) return true;
-  }
-  return false;
+  return no_admissible_s > 0.0;
 }
 
 }  // namespace vochart

@@ -5,46 +5,16 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <sys/wait.h>
+#include "cli/cli_run.hpp"
 
 using Catch::Matchers::Contains;
 namespace fs = std::filesystem;
 
+using namespace vochart::test;
+
 namespace {
 
-struct Run {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-// Runs the real vochart binary in `cwd` with `args`, capturing stdout and stderr.
-Run vochart(const std::string& args, const fs::path& cwd) {
-  const fs::path out = cwd / ".stdout", err = cwd / ".stderr";
-  const std::string cmd = "cd '" + cwd.string() + "' && '" + VOCHART_BINARY + "' " + args + " >'" +
-                          out.string() + "' 2>'" + err.string() + "'";
-  const int status = std::system(cmd.c_str());
-  Run r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-  fs::remove(out);
-  fs::remove(err);
-  return r;
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("vochart-cli-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string scenario(const std::string& name) {
-  return std::string(VOCHART_SOURCE_DIR) + "/scenarios/" + name;
-}
+std::string scenario(const std::string& name) { return scenario_path(name); }
 
 std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
 
@@ -58,15 +28,19 @@ targets:
 
 }  // namespace
 
-TEST_CASE("with no arguments vochart simulates the paper's scenarios into output/", "[cli]") {
+TEST_CASE("with no arguments vochart reports every embedded scenario into output/", "[cli][report]") {
   const fs::path dir = fresh_dir("default");
-  const Run r = vochart("", dir);
+  const Run r = run_vochart("", dir);
   REQUIRE(r.exit_code == 0);
-  for (const char* name : {"tian2015-scenario1", "tian2015-scenario2"}) {
-    for (const char* file : {"trajectory.csv", "events.json", "summary.json"}) {
+  for (const char* name : {"tian2015-scenario1", "tian2015-scenario2", "imazu-01", "imazu-22"}) {
+    for (const char* file : {"trajectory.csv", "events.json", "summary.json", "index.html", "frame-a.png",
+                             "frame-d.svg", "composite.pdf", "plot-range.png"}) {
       CHECK(fs::is_regular_file(dir / "output" / name / file));
     }
   }
+  CHECK(fs::is_regular_file(dir / "output/index.html"));
+  const auto batch = nlohmann::json::parse(slurp(dir / "output/summary.json"));
+  CHECK(batch["scenarios_total"] == 24);
   const auto summary = nlohmann::json::parse(slurp(dir / "output/tian2015-scenario1/summary.json"));
   CHECK(summary["scenario"] == "tian2015-scenario1");
   REQUIRE(summary["targets"].size() == 2);
@@ -80,9 +54,9 @@ TEST_CASE("with no arguments vochart simulates the paper's scenarios into output
 
 TEST_CASE("simulate writes into -o and the seed option changes the run", "[cli]") {
   const fs::path dir = fresh_dir("seed");
-  REQUIRE(vochart("simulate " + scenario("tian2015-scenario1.yaml") + " -o a", dir).exit_code == 0);
-  REQUIRE(vochart("simulate " + scenario("tian2015-scenario1.yaml") + " -o b --seed 1", dir).exit_code == 0);
-  REQUIRE(vochart("simulate " + scenario("tian2015-scenario1.yaml") + " -o c --seed 2", dir).exit_code == 0);
+  REQUIRE(run_vochart("simulate " + scenario("tian2015-scenario1.yaml") + " -o a", dir).exit_code == 0);
+  REQUIRE(run_vochart("simulate " + scenario("tian2015-scenario1.yaml") + " -o b --seed 1", dir).exit_code == 0);
+  REQUIRE(run_vochart("simulate " + scenario("tian2015-scenario1.yaml") + " -o c --seed 2", dir).exit_code == 0);
   const std::string a = slurp(dir / "a/tian2015-scenario1/trajectory.csv");
   CHECK(a == slurp(dir / "b/tian2015-scenario1/trajectory.csv"));
   CHECK(a != slurp(dir / "c/tian2015-scenario1/trajectory.csv"));
@@ -93,19 +67,19 @@ TEST_CASE("simulate writes into -o and the seed option changes the run", "[cli]"
 TEST_CASE("the check option exits 1 when a distance falls below R, 0 when none does", "[cli][check]") {
   const fs::path dir = fresh_dir("check");
   std::ofstream(dir / "collide.yaml") << kColliding;
-  const Run bad = vochart("simulate collide.yaml --check -o out", dir);
+  const Run bad = run_vochart("simulate collide.yaml --check -o out", dir);
   CHECK(bad.exit_code == 1);
   CHECK_THAT(bad.err, Contains("check failed") && Contains("TS1"));
   CHECK(fs::is_regular_file(dir / "out/collide/summary.json"));  // the evidence is written
-  CHECK(vochart("simulate collide.yaml -o out", dir).exit_code == 0);  // without --check
-  CHECK(vochart("simulate " + scenario("tian2015-scenario1.yaml") + " --check -o out", dir).exit_code == 0);
+  CHECK(run_vochart("simulate collide.yaml -o out", dir).exit_code == 0);  // without --check
+  CHECK(run_vochart("simulate " + scenario("tian2015-scenario1.yaml") + " --check -o out", dir).exit_code == 0);
   fs::remove_all(dir);
 }
 
 TEST_CASE("a bad scenario exits 2 with one line per error and writes nothing", "[cli][errors]") {
   const fs::path dir = fresh_dir("bad");
   std::ofstream(dir / "bad.yaml") << "name: x\nown_ship: {x_m: 0, y_m: 0, course_deg: 0, speed_mps: -3}\n";
-  const Run r = vochart("simulate " + scenario("tian2015-scenario1.yaml") + " bad.yaml -o out", dir);
+  const Run r = run_vochart("simulate " + scenario("tian2015-scenario1.yaml") + " bad.yaml -o out", dir);
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Contains("bad.yaml:2:") && Contains("own_ship.speed_mps"));
   CHECK(lines(r.err) == 2);  // the error, then "nothing was written"
@@ -115,9 +89,9 @@ TEST_CASE("a bad scenario exits 2 with one line per error and writes nothing", "
 
 TEST_CASE("validate reports each file and exits 2 on errors", "[cli][errors]") {
   const fs::path dir = fresh_dir("validate");
-  CHECK(vochart("validate " + std::string(VOCHART_SOURCE_DIR) + "/scenarios", dir).exit_code == 0);
+  CHECK(run_vochart("validate " + std::string(VOCHART_SOURCE_DIR) + "/scenarios", dir).exit_code == 0);
   std::ofstream(dir / "empty.yaml") << "";
-  const Run r = vochart("validate empty.yaml", dir);
+  const Run r = run_vochart("validate empty.yaml", dir);
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Contains("empty.yaml: the file is empty"));
   fs::remove_all(dir);
@@ -125,15 +99,15 @@ TEST_CASE("validate reports each file and exits 2 on errors", "[cli][errors]") {
 
 TEST_CASE("usage errors exit 2, help and version exit 0", "[cli]") {
   const fs::path dir = fresh_dir("usage");
-  const Run unknown = vochart("--frobnicate", dir);
+  const Run unknown = run_vochart("--frobnicate", dir);
   CHECK(unknown.exit_code == 2);
   CHECK(lines(unknown.err) == 1);
-  CHECK(vochart("simulate", dir).exit_code == 2);  // a scenario is required
-  CHECK(vochart("simulate missing.yaml", dir).exit_code == 2);
-  const Run help = vochart("--help", dir);
+  CHECK(run_vochart("simulate", dir).exit_code == 2);  // a scenario is required
+  CHECK(run_vochart("simulate missing.yaml", dir).exit_code == 2);
+  const Run help = run_vochart("--help", dir);
   CHECK(help.exit_code == 0);
   CHECK_THAT(help.out, Contains("simulate") && Contains("validate"));
-  const Run version = vochart("--version", dir);
+  const Run version = run_vochart("--version", dir);
   CHECK(version.exit_code == 0);
   CHECK_THAT(version.out, Contains("vochart 0."));
   fs::remove_all(dir);

@@ -105,14 +105,17 @@ TEST_CASE("a scenario named like a script shows as text", "[report][page][safety
   s.targets[0].name = "<img src=x onerror=alert(2)>";
   const SimResult r = simulate(s);
   const std::string html = report::render_scenario_page(page_for(r), report::load_templates(std::nullopt));
-  CHECK(count_of(html, "<script>") == 0);
+  CHECK(count_of(html, "<script>alert") == 0);
+  CHECK(count_of(html, "<script>") == 1);  // only the page's own self-check
   CHECK_THAT(html, Contains("&lt;script&gt;alert(1)&lt;/script&gt;"));
   CHECK(count_of(html, "<img src=x") == 0);
   CHECK_THAT(html, Contains("&lt;b&gt;bold&lt;/b&gt;"));
   const std::string index = report::render_index_page({{&r, "x.yaml", "x", "", 0.0}},
                                                       report::load_templates(std::nullopt), "t", "v");
-  CHECK(count_of(index, "<script>") == 0);
+  CHECK(count_of(index, "<script>alert") == 0);
+  CHECK(count_of(index, "<script>") == 1);
   CHECK(count_of(report::junit_xml({{&r, "x.yaml", "x", "", 0.0}}), "<script>") == 0);
+  CHECK(count_of(report::batch_summary_json({{&r, "x.yaml", "x", "", 0.0}}, "v"), "<script>alert(1)</script>") == 1);
 }
 
 TEST_CASE("junit.xml marks a scenario that violates R as a failure and parses", "[report][junit]") {

@@ -83,6 +83,7 @@ struct SimResult {
   std::vector<ManoeuvreEpisode> manoeuvres;
   std::vector<TargetOutcome> outcomes;  ///< per target
   std::vector<KeyFrame> keyframes;
+  double no_admissible_s = 0.0;    ///< time with an empty admissible set (control instants × Δc)
 
   /// Index of the control instant nearest t (clamped to the run).
   std::size_t instant_at(double t_s) const;

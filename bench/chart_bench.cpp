@@ -1,0 +1,95 @@
+// Key-frame chart speed (issue 3 targets: 1600 × 1200 PNG ≤ 15 ms, SVG ≤ 5 ms, two at once on two
+// cores). Run: build/<dir>/bench/vochart_bench --benchmark_filter=Chart
+#include <benchmark/benchmark.h>
+
+#include <string>
+#include <thread>
+
+#include "vochart/chart/keyframe_chart.hpp"
+#include "vochart/io/scenario_loader.hpp"
+#include "vochart/render/cairo_render.hpp"
+#include "vochart/sim/simulator.hpp"
+
+namespace {
+
+using namespace vochart;
+
+const SimResult& scenario1() {
+  static const SimResult run = simulate(io::load_scenario_file(std::string(VOCHART_SOURCE_DIR) + "/scenarios/tian2015-scenario1.yaml"));
+  return run;
+}
+
+void BM_ChartBuildDisplayList(benchmark::State& state) {
+  const SimResult& run = scenario1();
+  for (auto _ : state) benchmark::DoNotOptimize(chart::build_keyframe(run, run.keyframes.at(2)));
+}
+BENCHMARK(BM_ChartBuildDisplayList)->Unit(benchmark::kMillisecond);
+
+// Build plus render plus encode: what `vochart render` spends per key frame and format.
+void BM_ChartKeyFramePng1600x1200(benchmark::State& state) {
+  const SimResult& run = scenario1();
+  const chart::Palette& day = chart::palette("day");
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(render::render_png(chart::build_keyframe(run, run.keyframes.at(2)), day, chart::kDefaultDpi));
+  }
+}
+BENCHMARK(BM_ChartKeyFramePng1600x1200)->Unit(benchmark::kMillisecond);
+
+void BM_ChartKeyFramePngMaxCompression(benchmark::State& state) {
+  const SimResult& run = scenario1();
+  const chart::Palette& day = chart::palette("day");
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(render::render_png(chart::build_keyframe(run, run.keyframes.at(2)), day, chart::kDefaultDpi,
+                                                render::PngCompression::Max));
+  }
+}
+BENCHMARK(BM_ChartKeyFramePngMaxCompression)->Unit(benchmark::kMillisecond);
+
+void BM_ChartKeyFrameSvg(benchmark::State& state) {
+  const SimResult& run = scenario1();
+  const chart::Palette& day = chart::palette("day");
+  for (auto _ : state) benchmark::DoNotOptimize(render::render_svg(chart::build_keyframe(run, run.keyframes.at(2)), day));
+}
+BENCHMARK(BM_ChartKeyFrameSvg)->Unit(benchmark::kMillisecond);
+
+void BM_ChartKeyFramePdf(benchmark::State& state) {
+  const SimResult& run = scenario1();
+  const chart::Palette& day = chart::palette("day");
+  for (auto _ : state) benchmark::DoNotOptimize(render::render_pdf(chart::build_keyframe(run, run.keyframes.at(2)), day));
+}
+BENCHMARK(BM_ChartKeyFramePdf)->Unit(benchmark::kMillisecond);
+
+// Two key frames at once, one per thread: wall time per pair.
+void BM_ChartTwoKeyFramesPngOnTwoThreads(benchmark::State& state) {
+  const SimResult& run = scenario1();
+  const chart::Palette& day = chart::palette("day");
+  for (auto _ : state) {
+    std::string a, b;
+    std::thread t([&] { a = render::render_png(chart::build_keyframe(run, run.keyframes.at(1)), day, chart::kDefaultDpi); });
+    b = render::render_png(chart::build_keyframe(run, run.keyframes.at(2)), day, chart::kDefaultDpi);
+    t.join();
+    benchmark::DoNotOptimize(a);
+    benchmark::DoNotOptimize(b);
+  }
+}
+BENCHMARK(BM_ChartTwoKeyFramesPngOnTwoThreads)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+namespace {
+
+void BM_ChartKeyFrameRasterOnly(benchmark::State& state) {
+  const SimResult& run = scenario1();
+  const chart::DisplayList list = chart::build_keyframe(run, run.keyframes.at(2));
+  for (auto _ : state) benchmark::DoNotOptimize(render::rasterize(list, chart::palette("day"), chart::kDefaultDpi));
+}
+BENCHMARK(BM_ChartKeyFrameRasterOnly)->Unit(benchmark::kMillisecond);
+
+void BM_ChartKeyFramePngEncodeOnly(benchmark::State& state) {
+  const SimResult& run = scenario1();
+  const render::Raster raster = render::rasterize(chart::build_keyframe(run, run.keyframes.at(2)), chart::palette("day"), chart::kDefaultDpi);
+  for (auto _ : state) benchmark::DoNotOptimize(render::encode_png(raster));
+}
+BENCHMARK(BM_ChartKeyFramePngEncodeOnly)->Unit(benchmark::kMillisecond);
+
+}  // namespace

@@ -1,0 +1,43 @@
+#pragma once
+// An offscreen OpenGL context behind one small interface (Drake's optional render engine).
+// Today it is OSMesa; Mesa removed OSMesa in release 25.1, so an EGL surfaceless context
+// (EGL_MESA_platform_surfaceless + a pbuffer-less FBO) will implement the same interface.
+// A build without OSMesa links a stub whose creation throws a clear InputError.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+namespace vochart::render3d {
+
+#if defined(VOCHART_HAS_OSMESA) && VOCHART_HAS_OSMESA
+inline constexpr bool kHasOsmesa = true;
+#else
+inline constexpr bool kHasOsmesa = false;
+#endif
+
+/// Whether this build can draw the 3D space-time view.
+constexpr bool is_available() { return kHasOsmesa; }
+
+/// The message every entry point throws (as InputError) when the build has no GL.
+inline constexpr const char* kUnavailableMessage =
+    "the 3D space-time view is unavailable: vochart was built without OSMesa";
+
+class GlContext {
+ public:
+  virtual ~GlContext() = default;
+  virtual int width_px() const = 0;
+  virtual int height_px() const = 0;
+  /// Binds the context to this thread (GL's one piece of global state).
+  virtual void make_current() = 0;
+  /// The finished frame: RGBA8, width × height, bottom row first (GL's order).
+  virtual const std::uint8_t* read_pixels() = 0;
+  /// GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
+  virtual std::string renderer_name() const = 0;
+};
+
+/// A current offscreen context of the given size. Throws InputError when the build has no GL
+/// backend, the size exceeds the backend's limit, or the driver refuses.
+std::unique_ptr<GlContext> create_offscreen_context(int width_px, int height_px);
+
+}  // namespace vochart::render3d

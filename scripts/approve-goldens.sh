@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Re-approves the golden SVGs in tests/golden/ after an intended change to the charts:
+# rewrites them from the current build, then shows what changed. Look at the new files
+# (e.g. open them in a browser) before committing them.
+#   scripts/approve-goldens.sh [BUILD_DIR]   (default: build/dev)
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+build="${1:-$root/build/dev}"
+cmake --build "$build" --target tests_render
+VOCHART_APPROVE=1 "$build/tests/tests_render" "[golden]"
+git -C "$root" status --short tests/golden/

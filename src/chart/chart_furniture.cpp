@@ -1,0 +1,158 @@
+// Sea, graticule, north arrow, scale bar and the panel label (ECDIS.md "Symbols", last item).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "chart/frame_parts.hpp"
+#include "vochart/core/angles.hpp"
+#include "vochart/core/units.hpp"
+
+namespace vochart::chart::detail {
+
+void draw_sea(const FrameContext& c) {
+  const RectMm& a = c.view.area();
+  const std::vector<PointMm> corners{{a.x_mm, a.y_mm}, {a.right_mm(), a.y_mm}, {a.right_mm(), a.bottom_mm()},
+                                     {a.x_mm, a.bottom_mm()}};
+  c.add(Layer::Background, "sea", Path{corners, true, std::nullopt, fill(c.style.sea)});
+  c.add(Layer::Furniture, "chart-border", Path{corners, true, stroke(c.style.border, c.style.thin_mm), std::nullopt});
+}
+
+namespace {
+
+// Grid spacing: the first of 1, 2, 5 cables, 0.5, 1, 2, 5 NM that puts lines at least this far apart.
+double grid_spacing_m(double mm_per_m, double min_gap_mm) {
+  for (double cables : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0}) {
+    if (cables * kMetresPerCable * mm_per_m >= min_gap_mm) return cables * kMetresPerCable;
+  }
+  return 100.0 * kMetresPerCable;
+}
+
+std::string nm_label(double m, double spacing_m) {
+  const int decimals = spacing_m < kMetresPerNauticalMile - 1e-6 ? 1 : 0;
+  const double v = m_to_nm(m);
+  const std::string number = fmt::format("{:.{}f}", std::abs(v), decimals);
+  return (v < -1e-9 && number.find_first_not_of("0.") != std::string::npos ? "−" : "") + number + " NM";
+}
+
+std::string geo_label(double deg, bool latitude) {
+  const char hemisphere = latitude ? (deg >= 0 ? 'N' : 'S') : (deg >= 0 ? 'E' : 'W');
+  const double a = std::abs(deg);
+  int whole = static_cast<int>(std::floor(a));
+  double minutes = std::round((a - whole) * 600.0) / 10.0;
+  if (minutes >= 60.0) {
+    ++whole;
+    minutes -= 60.0;
+  }
+  return latitude ? fmt::format("{:02d}°{:04.1f}'{}", whole, minutes, hemisphere)
+                  : fmt::format("{:03d}°{:04.1f}'{}", whole, minutes, hemisphere);
+}
+
+}  // namespace
+
+void draw_graticule(const FrameContext& c, bool labels) {
+  const RectMm& a = c.view.area();
+  const WorldBounds vis = c.view.visible();
+  const double spacing_m = grid_spacing_m(c.view.mm_per_m(), 4.5 * c.style.text_mm * 2.0);
+  const StrokeStyle line = stroke(c.style.grid, c.style.thin_mm * 0.75, {}, 0.45);
+  const auto& origin = c.result.scenario.origin;
+  // With a geographic origin the lines are whole fractions of a minute (1' of latitude = 1 NM on
+  // the local plane; longitude minutes shrink by cos φ).
+  const double east_spacing_m = origin ? spacing_m * std::cos(deg_to_rad(origin->latitude_deg)) : spacing_m;
+  auto label = [&](const std::string& role, std::string s, PointMm at, Anchor align) {
+    if (!labels) return;
+    Text t = c.text(std::move(s));
+    t.anchor = at;
+    t.align = align;
+    t.token = c.style.text_secondary;
+    t.backing = FillStyle{c.style.sea, 0.75};
+    const RectMm box = text_box(t, c.metrics);
+    for (const RectMm& b : c.labels.boxes()) {
+      if (b.intersects(box)) return;  // grid labels yield to everything else
+    }
+    if (!a.contains(box)) return;
+    c.labels.fixed(t);
+    c.add(Layer::Text, role, t);
+  };
+  const double pad = c.style.gap_mm;
+  for (double n = std::ceil(vis.north_min_m / spacing_m) * spacing_m; n <= vis.north_max_m; n += spacing_m) {
+    const double y = c.page({n, 0.0}).y_mm;
+    c.add(Layer::Graticule, "grid:north", Path{{{a.x_mm, y}, {a.right_mm(), y}}, false, line, std::nullopt});
+    const std::string s = origin ? geo_label(origin->latitude_deg + m_to_nm(n) / 60.0, true) : nm_label(n, spacing_m);
+    label("grid-label:north", s, {a.x_mm + pad, y - pad * 0.6}, Anchor::BottomLeft);
+  }
+  for (double e = std::ceil(vis.east_min_m / east_spacing_m) * east_spacing_m; e <= vis.east_max_m; e += east_spacing_m) {
+    const double x = c.page({0.0, e}).x_mm;
+    c.add(Layer::Graticule, "grid:east", Path{{{x, a.y_mm}, {x, a.bottom_mm()}}, false, line, std::nullopt});
+    const std::string s = origin ? geo_label(origin->longitude_deg + m_to_nm(e) / 60.0 /
+                                                 std::cos(deg_to_rad(origin->latitude_deg)), false)
+                                 : nm_label(e, spacing_m);
+    label("grid-label:east", s, {x + pad * 0.6, a.y_mm + pad}, Anchor::TopLeft);
+  }
+  // Cable ticks along the border: the metric grid's fine unit without cluttering the sea.
+  const double tick = c.style.time_mark_mm * 1.2;
+  const StrokeStyle tick_line = stroke(c.style.grid, c.style.thin_mm, {}, 0.6);
+  for (double n = std::ceil(vis.north_min_m / kMetresPerCable) * kMetresPerCable; n <= vis.north_max_m; n += kMetresPerCable) {
+    const double y = c.page({n, 0.0}).y_mm;
+    c.add(Layer::Graticule, "grid:tick", Path{{{a.x_mm, y}, {a.x_mm + tick, y}}, false, tick_line, std::nullopt});
+    c.add(Layer::Graticule, "grid:tick", Path{{{a.right_mm() - tick, y}, {a.right_mm(), y}}, false, tick_line, std::nullopt});
+  }
+  for (double e = std::ceil(vis.east_min_m / kMetresPerCable) * kMetresPerCable; e <= vis.east_max_m; e += kMetresPerCable) {
+    const double x = c.page({0.0, e}).x_mm;
+    c.add(Layer::Graticule, "grid:tick", Path{{{x, a.y_mm}, {x, a.y_mm + tick}}, false, tick_line, std::nullopt});
+    c.add(Layer::Graticule, "grid:tick", Path{{{x, a.bottom_mm() - tick}, {x, a.bottom_mm()}}, false, tick_line, std::nullopt});
+  }
+}
+
+void draw_furniture(const FrameContext& c) {
+  const RectMm& a = c.view.area();
+  const ChartStyle& st = c.style;
+  const double edge = 3.0 * std::max(st.text_mm / ChartStyle{}.text_mm, 0.5);
+
+  // North arrow, top-left: a filled half-arrow and "N" under it, so it reads at any size.
+  const double len = 2.6 * st.text_mm;
+  const PointMm tip{a.x_mm + edge + 0.45 * len, a.y_mm + edge};
+  const PointMm base{tip.x_mm, tip.y_mm + len};
+  const double half = 0.28 * len;
+  c.add(Layer::Furniture, "north-arrow",
+        Path{{tip, {tip.x_mm + half, base.y_mm}, {tip.x_mm, base.y_mm - 0.3 * len}, {tip.x_mm - half, base.y_mm}},
+             true, stroke(st.text, st.thin_mm), fill(st.text)});
+  Text n = c.text("N", 1.0, true);
+  n.anchor = {tip.x_mm, base.y_mm + st.gap_mm};
+  n.align = Anchor::Top;
+  c.add(Layer::Text, "north-arrow:label", c.labels.fixed(n));
+  c.labels.block({tip.x_mm - half - 0.5, tip.y_mm - 0.5, 2 * half + 1.0, len + 1.0});
+
+  // Scale bar, bottom-left: the longest of 1 NM, 0.5 NM, 2 cables, 1 cable that fits 40 % of the area.
+  double bar_m = kMetresPerNauticalMile;
+  for (double m : {kMetresPerNauticalMile, kMetresPerNauticalMile / 2, 2 * kMetresPerCable, kMetresPerCable}) {
+    bar_m = m;
+    if (m * c.view.mm_per_m() <= 0.4 * a.width_mm) break;
+  }
+  const int segments = bar_m >= kMetresPerNauticalMile / 2 ? static_cast<int>(std::lround(bar_m / kMetresPerCable)) : 2;
+  const double seg_mm = bar_m * c.view.mm_per_m() / segments;
+  const double bar_h = 1.6 * st.thin_mm / kPenUnitMm;
+  const double x0 = a.x_mm + edge, y0 = a.bottom_mm() - edge - bar_h;
+  for (int k = 0; k < segments; ++k) {
+    const double x = x0 + k * seg_mm;
+    c.add(Layer::Furniture, "scale-bar",
+          Path{{{x, y0}, {x + seg_mm, y0}, {x + seg_mm, y0 + bar_h}, {x, y0 + bar_h}}, true,
+               stroke(st.scale_bar_b, st.thin_mm * 0.5), fill(k % 2 == 0 ? st.scale_bar_a : st.scale_bar_b)});
+  }
+  Text s = c.text(bar_m >= kMetresPerNauticalMile / 2 ? fmt::format("{:g} NM", m_to_nm(bar_m))
+                                                      : fmt::format("{:g} cb", bar_m / kMetresPerCable));
+  s.anchor = {x0, y0 - st.gap_mm};
+  s.align = Anchor::BottomLeft;
+  s.token = st.text_secondary;
+  c.add(Layer::Text, "scale-bar:label", c.labels.fixed(s));
+  c.labels.block({x0, y0, segments * seg_mm, bar_h});
+
+  // Panel label, top-right: "(b) t = 118.0 s".
+  Text label = c.text(fmt::format("({}) t = {}", c.frame.label, format_time(c.now.t_s)), 1.0, true);
+  label.anchor = {a.right_mm() - edge, a.y_mm + edge};
+  label.align = Anchor::TopRight;
+  label.backing = FillStyle{st.page, 0.85};
+  c.add(Layer::Text, "panel-label", c.labels.fixed(label));
+}
+
+}  // namespace vochart::chart::detail

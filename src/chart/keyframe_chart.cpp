@@ -1,0 +1,176 @@
+#include "vochart/chart/keyframe_chart.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "chart/frame_parts.hpp"
+#include "chart/page_geometry.hpp"
+#include "vochart/core/angles.hpp"
+#include "vochart/core/check.hpp"
+#include "vochart/core/units.hpp"
+
+namespace vochart::chart {
+
+namespace detail {
+
+StrokeStyle stroke(const std::string& token, double width_mm, std::vector<double> dash, double opacity) {
+  return StrokeStyle{token, width_mm, std::move(dash), opacity};
+}
+
+FillStyle fill(const std::string& token, int transparency) {
+  return FillStyle{token, 1.0 - 0.25 * std::clamp(transparency, 0, 3)};
+}
+
+std::string format_course(double deg) {
+  const double d = std::round(wrap_360(deg) * 10.0) / 10.0;
+  return fmt::format("{:05.1f}°", d >= 360.0 ? 0.0 : d);
+}
+std::string format_time(double t_s) { return fmt::format("{:.1f} s", t_s); }
+std::string format_nm(double m) { return fmt::format("{:.2f} NM", m_to_nm(m)); }
+std::string format_speed(double mps) { return fmt::format("{:.1f} kn", mps_to_knots(mps)); }
+
+void FrameContext::add_clipped(Layer layer, const std::string& role, const std::vector<PointMm>& points,
+                               const StrokeStyle& s) const {
+  for (auto& piece : clip_polyline(points, view.area())) {
+    add(layer, role, Path{std::move(piece), false, s, std::nullopt});
+  }
+}
+
+Text FrameContext::text(std::string s, double scale, bool bold) const {
+  Text t;
+  t.text = std::move(s);
+  t.size_mm = style.text_mm * scale;
+  t.bold = bold;
+  t.token = style.text;
+  return t;
+}
+
+}  // namespace detail
+
+using namespace detail;
+
+WorldBounds encounter_bounds(const SimResult& result) {
+  VOCHART_CHECK(!result.instants.empty(), "a run without instants has no encounter");
+  std::size_t last = result.instants.size() - 1;
+  if (!result.keyframes.empty()) {
+    last = 0;
+    for (const KeyFrame& f : result.keyframes) last = std::max(last, f.instant);
+  }
+  WorldBounds box;
+  // Every 400th of the span is enough for a box; the last instant is added exactly.
+  const std::size_t stride = std::max<std::size_t>(1, last / 400);
+  auto positions_at = [&](std::size_t k) {
+    const Instant& in = result.instants[k];
+    box.include({in.own.x_m, in.own.y_m});
+    for (const TargetState& t : in.targets) box.include(t.position_m);
+  };
+  for (std::size_t k = 0; k <= last; k += stride) positions_at(k);
+  positions_at(last);
+  auto circles_at = [&](std::size_t k) {
+    const Instant& in = result.instants[k];
+    for (std::size_t i = 0; i < in.targets.size(); ++i) {
+      box.include(in.targets[i].position_m, result.scenario.targets[i].radius_m);
+    }
+  };
+  circles_at(0);
+  circles_at(last);
+  for (const KeyFrame& f : result.keyframes) circles_at(f.instant);
+  return box;
+}
+
+Viewport chart_viewport(const SimResult& result, const RectMm& area, const ChartStyle& style) {
+  if (const auto& v = result.scenario.view) return Viewport::centred(area, v->center_x_m, v->center_y_m, v->width_m);
+  // Room for the course rose around the own ship at either end of the fitted box.
+  return Viewport::fit(encounter_bounds(result), area, std::max(style.margin_mm, style.rose_radius_mm + style.text_mm));
+}
+
+namespace {
+
+void draw_panel(DisplayList& out, const RectMm& area, const std::optional<RectMm>& inset_box,
+                const SimResult& result, const KeyFrame& frame, const ChartStyle& style,
+                bool grid_labels, const TextMetrics& metrics, const std::string& prefix) {
+  VOCHART_CHECK(frame.instant < result.instants.size(),
+                "key frame instant " + std::to_string(frame.instant) + " outside the run");
+  const Viewport view = chart_viewport(result, area, style);
+  LabelPlacer labels(area.inflated(-0.5 * style.gap_mm), metrics);
+  const FrameContext c{result, frame, result.instants[frame.instant], style, view, metrics, out, labels, prefix};
+  if (inset_box && area.intersects(*inset_box)) labels.block(*inset_box);
+  draw_sea(c);
+  draw_furniture(c);
+  draw_hazards_and_circles(c);
+  draw_collision_cones(c);
+  draw_tracks(c);
+  draw_targets(c);
+  draw_own_ship(c);
+  draw_course_rose(c);
+  draw_labels(c);
+  draw_graticule(c, grid_labels);
+  if (inset_box) draw_velocity_inset(c, *inset_box);
+}
+
+}  // namespace
+
+void draw_keyframe_panel(DisplayList& out, const RectMm& area, const SimResult& result, const KeyFrame& frame,
+                         const ChartStyle& style, const PanelContent& content, const TextMetrics& metrics,
+                         const std::string& role_prefix) {
+  RectMm chart = area;
+  std::optional<RectMm> inset;
+  if (content.inset) {
+    if (area.width_mm > 1.25 * area.height_mm) {
+      // Wide panels (slides): the inset gets its own column, the chart keeps every track visible.
+      const double side = std::min(area.height_mm * 0.62, area.width_mm * 0.3);
+      chart.width_mm -= side + style.gap_mm;
+      inset = RectMm{chart.right_mm() + style.gap_mm, area.y_mm, side, side};
+    } else {
+      const double side = std::min(area.width_mm, area.height_mm) * 0.36;
+      const double m = style.gap_mm;
+      inset = RectMm{area.right_mm() - side - m, area.bottom_mm() - side - m, side, side};
+    }
+  }
+  draw_panel(out, chart, inset, result, frame, style, content.grid_labels, metrics, role_prefix);
+}
+
+DisplayList build_keyframe(const SimResult& result, const KeyFrame& frame, const KeyFrameOptions& options) {
+  const TextMetrics& metrics = options.metrics ? *options.metrics : default_text_metrics();
+  const ChartStyle& style = options.style;
+  DisplayList out;
+  out.width_mm = kKeyFrameWidthMm;
+  out.height_mm = kKeyFrameHeightMm;
+  out.background_token = style.page;
+
+  const double edge = 3.0;
+  const double sidebar_mm = 90.0;
+  const RectMm chart{edge, edge, out.width_mm - sidebar_mm - 3 * edge, out.height_mm - 2 * edge};
+  const double side_x = chart.right_mm() + edge;
+  const RectMm inset{side_x, edge, sidebar_mm, sidebar_mm};
+  draw_panel(out, chart, inset, result, frame, style, true, metrics, "");
+
+  const double line = 1.3 * style.text_mm;
+  const double data_rows = 4.0 + 2.0 * static_cast<double>(result.scenario.targets.size());
+  const RectMm data{side_x, inset.bottom_mm() + edge, sidebar_mm, data_rows * line + line * 0.6};
+  {
+    const Viewport view = chart_viewport(result, chart, style);
+    LabelPlacer unused(data, metrics);
+    const FrameContext c{result, frame, result.instants[frame.instant], style, view, metrics, out, unused, ""};
+    draw_data_box(c, data);
+  }
+  bool any_static = false;
+  for (const TargetSpec& t : result.scenario.targets) any_static = any_static || t.is_static;
+  const RectMm legend{side_x, data.bottom_mm() + edge, sidebar_mm, out.height_mm - edge - data.bottom_mm() - edge};
+  draw_legend(out, legend, style, metrics, any_static, "");
+  out.sort_by_layer();
+  return out;
+}
+
+std::vector<KeyFrame> keyframes_at(const SimResult& result, std::span<const double> times_s) {
+  std::vector<KeyFrame> frames;
+  for (double t : times_s) {
+    const std::size_t k = result.instant_at(t);
+    frames.push_back({static_cast<char>('a' + frames.size()), result.instants[k].t_s, k, "explicit"});
+  }
+  return frames;
+}
+
+}  // namespace vochart::chart

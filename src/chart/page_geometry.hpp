@@ -1,0 +1,22 @@
+#pragma once
+// Page-plane helpers for the builders: clipping to a rectangle (so that nothing leaves its panel),
+// polyline thinning, arc sampling.
+
+#include <vector>
+
+#include "vochart/chart/display_list.hpp"
+
+namespace vochart::chart::detail {
+
+/// The parts of a polyline inside `rect` (Liang–Barsky per segment, joined where continuous).
+std::vector<std::vector<PointMm>> clip_polyline(const std::vector<PointMm>& points, const RectMm& rect);
+/// A polygon clipped to `rect` (Sutherland–Hodgman); empty when nothing is inside.
+std::vector<PointMm> clip_polygon(const std::vector<PointMm>& polygon, const RectMm& rect);
+/// Douglas–Peucker: drops points closer than `tolerance_mm` to the simplified line.
+std::vector<PointMm> thin_polyline(const std::vector<PointMm>& points, double tolerance_mm);
+/// Points on an arc, compass degrees, at most `step_deg` apart, both ends included.
+std::vector<PointMm> arc_points(PointMm centre, double radius_mm, double from_deg, double sweep_deg,
+                                double step_deg = 2.0);
+double distance_mm(PointMm a, PointMm b);
+
+}  // namespace vochart::chart::detail

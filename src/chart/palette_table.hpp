@@ -1,0 +1,16 @@
+#pragma once
+// The raw palette rows generated from data/*.json at configure time (src/CMakeLists.txt).
+
+#include <span>
+
+namespace vochart::chart::detail {
+
+struct PaletteRow {
+  const char* palette;
+  const char* token;
+  const char* hex;  ///< "#RRGGBB", sRGB
+};
+
+std::span<const PaletteRow> palette_rows();
+
+}  // namespace vochart::chart::detail

@@ -1,0 +1,182 @@
+// Generic line-plot layout: nice 1-2-5 ticks, axes with units, key-frame marks, a legend row.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "chart/frame_parts.hpp"
+#include "chart/label_placer.hpp"
+#include "chart/page_geometry.hpp"
+#include "vochart/chart/plots.hpp"
+#include "vochart/core/angles.hpp"
+
+namespace vochart::chart {
+
+namespace {
+
+double nice_step(double span, int target_ticks) {
+  const double raw = span / std::max(1, target_ticks);
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double f : {1.0, 2.0, 5.0, 10.0}) {
+    if (f * mag >= raw) return f * mag;
+  }
+  return 10.0 * mag;
+}
+
+std::string tick_text(double v, double step, bool courses) {
+  if (courses) return fmt::format("{:03.0f}", wrap_360(std::round(v)));
+  const int decimals = step >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
+  const std::string s = fmt::format("{:.{}f}", std::abs(v), decimals);
+  return (v < 0 && s.find_first_not_of("0.") != std::string::npos ? "−" : "") + s;
+}
+
+Text label_text(const ChartStyle& st, std::string s, PointMm at, Anchor a, const std::string& token) {
+  Text t;
+  t.text = std::move(s);
+  t.anchor = at;
+  t.align = a;
+  t.size_mm = st.text_mm;
+  t.token = token;
+  return t;
+}
+
+}  // namespace
+
+DisplayList draw_plot(const PlotSpec& spec, double width_mm, double height_mm, const ChartStyle& st,
+                      const TextMetrics& metrics) {
+  using detail::fill;
+  using detail::stroke;
+  DisplayList out;
+  out.width_mm = width_mm;
+  out.height_mm = height_mm;
+  out.background_token = "UIBCK";
+
+  // Data ranges.
+  double t0 = std::numeric_limits<double>::infinity(), t1 = -t0, y0 = t0, y1 = -t0;
+  for (const PlotSeries& s : spec.series) {
+    for (std::size_t k = 0; k < s.t_s.size(); ++k) {
+      t0 = std::min(t0, s.t_s[k]);
+      t1 = std::max(t1, s.t_s[k]);
+      if (!std::isfinite(s.value[k])) continue;
+      y0 = std::min(y0, std::max(s.value[k], spec.y_min_limit));
+      y1 = std::max(y1, std::min(s.value[k], spec.y_max_limit));
+    }
+  }
+  for (const PlotLevel& l : spec.levels) {
+    y0 = std::min(y0, l.value);
+    y1 = std::max(y1, l.value);
+  }
+  if (!(t1 > t0)) t1 = t0 + 1.0;
+  if (!(y1 > y0)) {
+    y0 = std::isfinite(y0) ? y0 - 1.0 : 0.0;
+    y1 = y0 + 2.0;
+  }
+  const double y_step = nice_step(y1 - y0, 5);
+  y0 = std::floor(y0 / y_step) * y_step;
+  y1 = std::ceil(y1 / y_step) * y_step;
+  const double t_step = nice_step(t1 - t0, 8);
+
+  // Layout: y label above the axis, legend on the same row to the right, tick labels left/below.
+  const double pad = 2 * st.gap_mm;
+  const double line = 1.3 * st.text_mm;
+  double tick_w = 0.0;
+  for (double v = y0; v <= y1 + y_step * 1e-6; v += y_step) {
+    tick_w = std::max(tick_w, metrics.width_mm(tick_text(v, y_step, spec.courses), st.text_mm, false));
+  }
+  RectMm area{pad + tick_w + st.gap_mm * 1.5, pad + line * 1.6, 0.0, 0.0};
+  area.width_mm = width_mm - area.x_mm - pad - st.gap_mm;
+  area.height_mm = height_mm - area.y_mm - pad - 2.0 * line;
+  auto px = [&](double t) { return area.x_mm + (t - t0) / (t1 - t0) * area.width_mm; };
+  auto py = [&](double v) { return area.bottom_mm() - (v - y0) / (y1 - y0) * area.height_mm; };
+
+  const StrokeStyle grid = stroke(st.neutral, st.thin_mm * 0.6, {}, 0.6);
+  const StrokeStyle axis = stroke(st.text, st.thin_mm);
+  for (double v = y0; v <= y1 + y_step * 1e-6; v += y_step) {
+    const double y = py(v);
+    out.add(Layer::Graticule, "plot:grid", Path{{{area.x_mm, y}, {area.right_mm(), y}}, false, grid, std::nullopt});
+    out.add(Layer::Furniture, "plot:tick", Path{{{area.x_mm - st.time_mark_mm, y}, {area.x_mm, y}}, false, axis, std::nullopt});
+    out.add(Layer::Text, "plot:y-tick", label_text(st, tick_text(v, y_step, spec.courses), {area.x_mm - st.time_mark_mm - st.gap_mm * 0.5, y}, Anchor::Right, st.text));
+  }
+  for (double t = std::ceil(t0 / t_step) * t_step; t <= t1 + t_step * 1e-6; t += t_step) {
+    const double x = px(t);
+    out.add(Layer::Graticule, "plot:grid", Path{{{x, area.y_mm}, {x, area.bottom_mm()}}, false, grid, std::nullopt});
+    out.add(Layer::Furniture, "plot:tick", Path{{{x, area.bottom_mm()}, {x, area.bottom_mm() + st.time_mark_mm}}, false, axis, std::nullopt});
+    out.add(Layer::Text, "plot:x-tick", label_text(st, tick_text(t, t_step, false), {x, area.bottom_mm() + st.time_mark_mm + st.gap_mm * 0.7}, Anchor::Top, st.text));
+  }
+  out.add(Layer::Furniture, "plot:axes",
+          Path{{{area.x_mm, area.y_mm}, {area.x_mm, area.bottom_mm()}, {area.right_mm(), area.bottom_mm()}}, false, axis, std::nullopt});
+  out.add(Layer::Text, "plot:x-label", label_text(st, spec.x_label, {area.right_mm(), height_mm - pad}, Anchor::BottomRight, st.text));
+  out.add(Layer::Text, "plot:y-label", label_text(st, spec.y_label, {pad, pad}, Anchor::TopLeft, st.text));
+
+  for (const auto& [t, label] : spec.keyframes) {
+    const double x = px(t);
+    out.add(Layer::Hazards, "plot:keyframe", Path{{{x, area.y_mm}, {x, area.bottom_mm()}}, false, stroke(st.text_secondary, st.thin_mm, st.dash_mm), std::nullopt});
+    Text k = label_text(st, fmt::format("({})", label), {x + st.gap_mm * 0.5, area.y_mm + st.gap_mm * 0.5}, Anchor::TopLeft, st.text_secondary);
+    k.backing = FillStyle{st.page, 0.8};
+    out.add(Layer::Text, std::string("plot:keyframe-label:") + label, k);
+  }
+  for (const PlotLevel& l : spec.levels) {
+    const double y = py(l.value);
+    out.add(Layer::Hazards, "plot:level", Path{{{area.x_mm, y}, {area.right_mm(), y}}, false, stroke(l.token, st.medium_mm, st.dash_mm), std::nullopt});
+    Text t = label_text(st, l.label, {area.right_mm() - st.gap_mm, y - st.gap_mm * 0.5}, Anchor::BottomRight, l.token);
+    t.backing = FillStyle{st.page, 0.8};
+    out.add(Layer::Text, "plot:level-label", t);
+  }
+  // Series, clipped to the plot area and thinned to the output resolution.
+  double legend_x = width_mm - pad;
+  for (auto it = spec.series.rbegin(); it != spec.series.rend(); ++it) {
+    const PlotSeries& s = *it;
+    std::vector<double> dash = s.dash_mm;
+    for (double& d : dash) d *= st.text_mm / ChartStyle{}.text_mm;
+    const StrokeStyle line_style = stroke(s.token, st.medium_mm, dash);
+    std::vector<PointMm> run;
+    auto flush = [&] {
+      for (auto& piece : detail::clip_polyline(detail::thin_polyline(run, st.track_tolerance_mm), area.inflated(0.01))) {
+        out.add(Layer::Tracks, "plot:series:" + s.label, Path{std::move(piece), false, line_style, std::nullopt});
+      }
+      run.clear();
+    };
+    for (std::size_t k = 0; k < s.t_s.size(); ++k) {
+      if (!std::isfinite(s.value[k])) {
+        flush();
+        continue;
+      }
+      run.push_back({px(s.t_s[k]), py(std::clamp(s.value[k], y0 - (y1 - y0), y1 + (y1 - y0)))});
+    }
+    flush();
+    // Legend entry on the top row, right to left.
+    const double text_w = metrics.width_mm(s.label, st.text_mm, false);
+    const double sample_w = 2.2 * st.text_mm;
+    const double y = pad + 0.5 * kCapHeightEm * st.text_mm;
+    out.add(Layer::Text, "plot:legend:" + s.label, label_text(st, s.label, {legend_x, y}, Anchor::Right, st.text));
+    legend_x -= text_w + st.gap_mm;
+    out.add(Layer::FurnitureContent, "plot:legend-sample:" + s.label,
+            Path{{{legend_x - sample_w, y}, {legend_x, y}}, false, line_style, std::nullopt});
+    legend_x -= sample_w + 3 * st.gap_mm;
+  }
+  // Marker labels last, placed clear of the markers and every label already in the plot area.
+  detail::LabelPlacer placer(area, metrics);
+  for (const Item& item : out.items) {
+    if (const auto* t = std::get_if<Text>(&item.shape); t && area.intersects(text_box(*t, metrics))) placer.fixed(*t);
+  }
+  const double marker_mm = st.past_dot_mm * 2.2;
+  for (const PlotMarker& m : spec.markers) {
+    const PointMm at{px(m.t_s), py(m.value)};
+    if (!area.contains(at)) continue;
+    const Symbol dot{SymbolKind::PastPosition, at, 0.0, marker_mm, stroke(m.token, st.thin_mm), fill(m.token)};
+    out.add(Layer::Targets, "plot:marker", dot);
+    placer.block(shape_bounds(dot, metrics));
+  }
+  for (const PlotMarker& m : spec.markers) {
+    const PointMm at{px(m.t_s), py(m.value)};
+    if (!area.contains(at)) continue;
+    Text t = label_text(st, m.label, at, Anchor::TopLeft, m.token);
+    t.backing = FillStyle{st.page, 0.8};
+    out.add(Layer::Text, "plot:marker-label", placer.place(t, at, marker_mm / 2 + st.gap_mm));
+  }
+  out.sort_by_layer();
+  return out;
+}
+
+}  // namespace vochart::chart

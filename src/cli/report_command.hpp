@@ -1,0 +1,39 @@
+#pragma once
+// `vochart report` (one self-contained page per scenario) and `vochart batch` (pages for many
+// scenarios in parallel, plus index.html, summary.json and junit.xml). `vochart` with no
+// arguments is a batch of the embedded scenarios into output/.
+
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cli/scenario_inputs.hpp"
+
+namespace vochart::cli {
+
+struct ReportOptions {
+  std::vector<std::string> scenarios;
+  std::filesystem::path output_dir = "output";
+  std::optional<std::filesystem::path> templates;  ///< default: the embedded templates/
+  std::string palette = "day";
+  std::optional<std::uint64_t> seed;
+  std::size_t jobs = 0;      ///< 0: every core
+  bool check = false;        ///< batch: exit 1 when any scenario failed
+  bool spacetime = true;     ///< add the 3D space-time view when the build has it
+};
+
+CLI::App* add_report_subcommand(CLI::App& app, ReportOptions& options);
+CLI::App* add_batch_subcommand(CLI::App& app, ReportOptions& options);
+
+/// Writes DIR/<name>/index.html with every figure and data file beside it, for each scenario.
+int run_report(const ReportOptions& options);
+
+/// The same for every scenario in parallel, then DIR/index.html, summary.json and junit.xml.
+/// `scenarios` are loaded already (files, folders or the embedded default).
+int run_batch(std::vector<LoadedScenario> scenarios, const ReportOptions& options);
+
+}  // namespace vochart::cli

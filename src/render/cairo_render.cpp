@@ -1,0 +1,214 @@
+#include "vochart/render/cairo_render.hpp"
+
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <cairo.h>
+
+#include <cmath>
+#include <memory>
+#include <algorithm>
+#include <string_view>
+
+#include "render/cairo_painter.hpp"
+#include "render/png_encoder.hpp"
+#include "vochart/core/check.hpp"
+#include "vochart/core/errors.hpp"
+
+namespace vochart::render {
+
+namespace {
+
+constexpr double kPointsPerMm = 72.0 / 25.4;
+
+struct SurfaceDeleter {
+  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
+};
+struct ContextDeleter {
+  void operator()(cairo_t* c) const { cairo_destroy(c); }
+};
+using Surface = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
+using Context = std::unique_ptr<cairo_t, ContextDeleter>;
+
+cairo_status_t append_to_string(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+void check_status(cairo_status_t status, const char* what) {
+  if (status != CAIRO_STATUS_SUCCESS) {
+    throw InputError(std::string("cairo: ") + what + ": " + cairo_status_to_string(status));
+  }
+}
+
+// Draws into a vector surface scaled to millimetres and finishes it.
+void paint_vector(cairo_surface_t* surface, const chart::DisplayList& list, const chart::Palette& palette) {
+  check_status(cairo_surface_status(surface), "cannot create the surface");
+  Context cr(cairo_create(surface));
+  cairo_scale(cr.get(), kPointsPerMm, kPointsPerMm);
+  detail::paint_display_list(cr.get(), list, palette);
+  check_status(cairo_status(cr.get()), "drawing failed");
+  cr.reset();
+  cairo_surface_finish(surface);
+  check_status(cairo_surface_status(surface), "cannot finish the document");
+}
+
+// Cairo numbers SVG surfaces and glyph groups from process-wide counters, so the second SVG of a
+// process would differ from the first; renumber them in order of appearance per document.
+std::string renumber_svg_ids(const std::string& svg) {
+  static constexpr std::string_view kWord = "surface";
+  std::string out;
+  out.reserve(svg.size());
+  std::vector<std::string_view> seen;
+  std::size_t from = 0;
+  for (std::size_t at = svg.find(kWord); at != std::string::npos; at = svg.find(kWord, at)) {
+    std::size_t digits_end = at + kWord.size();
+    while (digits_end < svg.size() && svg[digits_end] >= '0' && svg[digits_end] <= '9') ++digits_end;
+    if (digits_end == at + kWord.size()) {
+      at = digits_end;
+      continue;
+    }
+    const std::string_view number(svg.data() + at + kWord.size(), digits_end - at - kWord.size());
+    auto found = std::find(seen.begin(), seen.end(), number);
+    if (found == seen.end()) found = seen.insert(seen.end(), number);
+    out.append(svg, from, at - from);
+    out += kWord;
+    out += std::to_string(found - seen.begin() + 1);
+    from = at = digits_end;
+  }
+  out.append(svg, from, std::string::npos);
+  return out;
+}
+
+}  // namespace
+
+ImageFormat parse_image_format(std::string_view name) {
+  if (name == "png") return ImageFormat::Png;
+  if (name == "svg") return ImageFormat::Svg;
+  if (name == "pdf") return ImageFormat::Pdf;
+  throw InputError("unknown format '" + std::string(name) + "' (known: png, svg, pdf)");
+}
+
+const char* file_extension(ImageFormat format) {
+  switch (format) {
+    case ImageFormat::Png: return "png";
+    case ImageFormat::Svg: return "svg";
+    case ImageFormat::Pdf: return "pdf";
+  }
+  return "bin";
+}
+
+chart::Rgb Raster::at(int x, int y) const {
+  VOCHART_CHECK(x >= 0 && y >= 0 && x < width && y < height,
+                "pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") outside the raster");
+  const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 3;
+  return {rgb[i], rgb[i + 1], rgb[i + 2]};
+}
+
+int pixels_for(double length_mm, double dpi) { return std::max(1, static_cast<int>(std::lround(length_mm / 25.4 * dpi))); }
+
+namespace {
+
+// One image surface per thread, reused while the size stays: every pixel is repainted (the page
+// background is opaque), and a fresh 7.7 MB surface costs more in page faults than the drawing.
+struct PaintedImage {
+  const unsigned char* data;
+  int stride;
+  int width;
+  int height;
+};
+
+PaintedImage paint_image(const chart::DisplayList& list, const chart::Palette& palette, double dpi) {
+  VOCHART_CHECK(dpi >= 10.0 && dpi <= 2400.0, "DPI out of range: " + std::to_string(dpi));
+  const int width = pixels_for(list.width_mm, dpi);
+  const int height = pixels_for(list.height_mm, dpi);
+  thread_local Surface surface;
+  if (!surface || cairo_image_surface_get_width(surface.get()) != width ||
+      cairo_image_surface_get_height(surface.get()) != height) {
+    surface.reset(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height));
+    check_status(cairo_surface_status(surface.get()), "cannot create a raster surface");
+  }
+  {
+    Context cr(cairo_create(surface.get()));
+    cairo_scale(cr.get(), width / list.width_mm, height / list.height_mm);
+    detail::paint_display_list(cr.get(), list, palette);
+    check_status(cairo_status(cr.get()), "drawing failed");
+  }
+  cairo_surface_flush(surface.get());
+  return {cairo_image_surface_get_data(surface.get()), cairo_image_surface_get_stride(surface.get()), width, height};
+}
+
+// RGB24 is a native-endian 32-bit xRGB word per pixel.
+void xrgb_row_to_rgb(const PaintedImage& image, int y, std::uint8_t* out) {
+  const auto* row = reinterpret_cast<const std::uint32_t*>(image.data + static_cast<std::ptrdiff_t>(y) * image.stride);
+  for (int x = 0; x < image.width; ++x) {
+    const std::uint32_t p = row[x];
+    *out++ = static_cast<std::uint8_t>(p >> 16);
+    *out++ = static_cast<std::uint8_t>(p >> 8);
+    *out++ = static_cast<std::uint8_t>(p);
+  }
+}
+
+}  // namespace
+
+Raster rasterize(const chart::DisplayList& list, const chart::Palette& palette, double dpi) {
+  const PaintedImage image = paint_image(list, palette, dpi);
+  Raster r;
+  r.width = image.width;
+  r.height = image.height;
+  r.rgb.resize(static_cast<std::size_t>(r.width) * static_cast<std::size_t>(r.height) * 3);
+  for (int y = 0; y < r.height; ++y) xrgb_row_to_rgb(image, y, r.rgb.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(r.width) * 3);
+  return r;
+}
+
+std::string render_png(const chart::DisplayList& list, const chart::Palette& palette, double dpi, PngCompression compression) {
+  const PaintedImage image = paint_image(list, palette, dpi);
+  return detail::encode_png_rows(image.width, image.height, [&](int y, std::uint8_t* out) { xrgb_row_to_rgb(image, y, out); },
+                                 compression);
+}
+
+std::string render_svg(const chart::DisplayList& list, const chart::Palette& palette) {
+  std::string svg;
+  Surface surface(cairo_svg_surface_create_for_stream(append_to_string, &svg, list.width_mm * kPointsPerMm,
+                                                      list.height_mm * kPointsPerMm));
+  cairo_svg_surface_restrict_to_version(surface.get(), CAIRO_SVG_VERSION_1_1);
+  cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PT);
+  paint_vector(surface.get(), list, palette);
+  surface.reset();
+  return renumber_svg_ids(svg);
+}
+
+std::string render_pdf(const chart::DisplayList& list, const chart::Palette& palette) {
+  std::string pdf;
+  Surface surface(cairo_pdf_surface_create_for_stream(append_to_string, &pdf, list.width_mm * kPointsPerMm,
+                                                      list.height_mm * kPointsPerMm));
+  // Fixed dates: identical input gives identical bytes.
+  cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE, "2000-01-01T00:00:00Z");
+  cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_MOD_DATE, "2000-01-01T00:00:00Z");
+  cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATOR, "vochart");
+  paint_vector(surface.get(), list, palette);
+  surface.reset();
+  return pdf;
+}
+
+std::string render(const chart::DisplayList& list, ImageFormat format, const RenderOptions& options) {
+  const chart::Palette& palette = chart::palette(options.palette);
+  switch (format) {
+    case ImageFormat::Png: return render_png(list, palette, options.dpi, options.png);
+    case ImageFormat::Svg: return render_svg(list, palette);
+    case ImageFormat::Pdf: return render_pdf(list, palette);
+  }
+  return {};
+}
+
+double CairoTextMetrics::width_mm(std::string_view utf8, double size_mm, bool bold) const {
+  Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1));
+  Context cr(cairo_create(surface.get()));
+  detail::set_text_options(cr.get());
+  detail::select_font(cr.get(), bold, size_mm);
+  cairo_text_extents_t ext;
+  const std::string text(utf8);
+  cairo_text_extents(cr.get(), text.c_str(), &ext);
+  return ext.x_advance;
+}
+
+}  // namespace vochart::render

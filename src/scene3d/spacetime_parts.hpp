@@ -1,0 +1,57 @@
+#pragma once
+// Pieces of the space-time scene shared by the builder's files (internal to scene3d).
+
+#include <string>
+
+#include "vochart/scene3d/spacetime_builder.hpp"
+
+namespace vochart::scene3d {
+
+/// The ground rectangle in NM (scene x east, y north), snapped outward to the grid step.
+struct GroundRect {
+  double east_min_nm = 0.0;
+  double east_max_nm = 1.0;
+  double north_min_nm = 0.0;
+  double north_max_nm = 1.0;
+  double grid_step_nm = 0.5;
+  double wider_side_nm() const;
+};
+
+/// Everything the run covers (tracks and safety circles), padded and snapped.
+GroundRect ground_rect(const SimResult& result);
+
+/// Sizes on the output image scale with it (1 at 1600 × 1200).
+float pixel_scale(const Scene& scene);
+
+/// 1, 2 or 5 × 10^k closest to span / count.
+double nice_step(double span, int count);
+
+/// `value` with as many decimals as `step` needs; "−0" becomes "0".
+std::string format_number(double value, double step);
+
+/// Ground plane, chart grid, border, scale bar and the NM tick labels. Needs scene.camera.
+void add_ground(Scene& scene, const GroundRect& ground);
+
+/// The vertical time axis at the ground corner leftmost on the screen, ticks and labels in min.
+void add_time_axis(Scene& scene, const GroundRect& ground, const SpacetimeScale& scale,
+                   double duration_s);
+
+}  // namespace vochart::scene3d
+
+namespace vochart::scene3d {
+
+/// The own track as tubes, split where it enters or leaves a safety circle; the inside parts
+/// are Role::Violation in the danger colour.
+void add_own_track(Scene& scene, const SimResult& result, const SpacetimeScale& scale,
+                   float tube_radius);
+
+/// Per target: its track tube, its swept safety cylinder with rings and silhouette lines, and
+/// its name at the top.
+void add_targets(Scene& scene, const SimResult& result, const SpacetimeScale& scale,
+                 float tube_radius);
+
+/// A translucent slice per key frame, with the safety circles and the own position on it.
+void add_key_frames(Scene& scene, const SimResult& result, const SpacetimeScale& scale,
+                    const GroundRect& ground, float tube_radius);
+
+}  // namespace vochart::scene3d

@@ -1,0 +1,237 @@
+// The moving parts of the space-time view: own track (with violations), targets, key frames.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "mesh_building.hpp"
+#include "spacetime_parts.hpp"
+#include "vochart/core/units.hpp"
+#include "vochart/scene3d/palette.hpp"
+
+namespace vochart::scene3d {
+namespace {
+
+constexpr int kOwnTubeSides = 12;
+constexpr int kTargetTubeSides = 12;
+constexpr int kCylinderSides = 48;
+constexpr std::size_t kOwnSamples = 240;  // tube rings along the own track
+constexpr std::size_t kCylinderSamples =
+    16;  // rings along a target's cylinder (straight: few suffice)
+
+/// Smallest distance to a safety circle's edge over all targets; negative inside one.
+double clearance_m(const Instant& instant, const Scenario& scenario) {
+  double clearance = std::numeric_limits<double>::infinity();
+  const Eigen::Vector2d own(instant.own.x_m, instant.own.y_m);
+  for (std::size_t j = 0; j < instant.targets.size() && j < scenario.targets.size(); ++j) {
+    clearance = std::min(
+        clearance, (instant.targets[j].position_m - own).norm() - scenario.targets[j].radius_m);
+  }
+  return clearance;
+}
+
+Rgba target_colour(const TargetSpec& target, float alpha = 1.0f) {
+  return palette_colour(target.is_static ? "DNGHL" : "ARPAT", alpha);
+}
+
+Eigen::Vector3f target_point(const SimResult& r, const SpacetimeScale& scale, std::size_t k,
+                             std::size_t j) {
+  const auto& p = r.instants[k].targets[j].position_m;
+  return scale.point(p.x(), p.y(), r.instants[k].t_s);
+}
+
+std::vector<std::size_t> sample_indices(std::size_t count, std::size_t samples) {
+  const std::size_t stride = std::max<std::size_t>(1, count / samples);
+  std::vector<std::size_t> out;
+  for (std::size_t k = 0; k < count; k += stride) out.push_back(k);
+  if (out.back() != count - 1) out.push_back(count - 1);
+  return out;
+}
+
+/// Angles θ where a swept circle's surface turns edge-on to the eye: its silhouette lines.
+std::vector<float> silhouette_angles(const Path3& centres, float radius,
+                                     const Eigen::Vector3f& eye) {
+  const Eigen::Vector3f mid = centres[centres.size() / 2];
+  const Eigen::Vector3f axis = centres.back() - centres.front();
+  auto facing = [&](float a) {
+    const Eigen::Vector3f radial(std::cos(a), std::sin(a), 0.0f);
+    Eigen::Vector3f normal = Eigen::Vector3f(-std::sin(a), std::cos(a), 0.0f).cross(axis);
+    if (normal.dot(radial) < 0.0f) normal = -normal;
+    return normal.dot(mid + radius * radial - eye);
+  };
+  std::vector<float> out;
+  constexpr int kSteps = 720;
+  const float step = 2.0f * std::numbers::pi_v<float> / kSteps;
+  for (int i = 0; i < kSteps; ++i) {
+    const float a0 = static_cast<float>(i) * step;
+    const float f0 = facing(a0), f1 = facing(a0 + step);
+    if ((f0 < 0.0f) != (f1 < 0.0f)) out.push_back(a0 + step * f0 / (f0 - f1));
+  }
+  return out;
+}
+
+Label name_label(const Eigen::Vector3f& anchor, const std::string& text, float ui) {
+  Label label;
+  label.anchor = anchor;
+  label.offset_px = Eigen::Vector2f(0.0f, -10.0f * ui);
+  label.text = text;
+  label.colour = palette_colour("CHBLK");
+  label.cap_height_px = 15.0f * ui;
+  label.h_align = HAlign::Centre;
+  return label;
+}
+
+}  // namespace
+
+void add_own_track(Scene& scene, const SimResult& r, const SpacetimeScale& scale,
+                   float tube_radius) {
+  const auto& instants = r.instants;
+  const std::size_t n = instants.size();
+  const std::size_t stride = std::max<std::size_t>(1, n / kOwnSamples);
+  auto point = [&](std::size_t k) {
+    return scale.point(instants[k].own.x_m, instants[k].own.y_m, instants[k].t_s);
+  };
+  auto close_run = [&](bool inside, const Path3& path) {
+    Mesh mesh;
+    mesh.role = inside ? Role::Violation : Role::OwnTrack;
+    mesh.colour = palette_colour(inside ? "DNGHL" : "SHIPS");
+    mesh.over_translucent = inside;  // a violation always lies inside a cylinder: show it unveiled
+    // A violation is drawn a little fatter so that even a short one catches the eye.
+    add_tube(mesh, path, inside ? 1.5f * tube_radius : tube_radius, kOwnTubeSides);
+    if (!mesh.positions.empty()) scene.meshes.push_back(std::move(mesh));
+  };
+  double previous = clearance_m(instants[0], r.scenario);
+  bool inside = previous < 0.0;
+  Path3 run{point(0)};
+  for (std::size_t k = 1; k < n; ++k) {
+    const double clearance = clearance_m(instants[k], r.scenario);
+    if ((clearance < 0.0) != inside) {
+      // Split at the interpolated crossing, shared by both runs, so the tube stays continuous.
+      const float f = static_cast<float>(previous / (previous - clearance));
+      const Eigen::Vector3f crossing = point(k - 1) + f * (point(k) - point(k - 1));
+      run.push_back(crossing);
+      close_run(inside, run);
+      run = {crossing};
+      inside = !inside;
+    }
+    if (k % stride == 0 || k + 1 == n) run.push_back(point(k));
+    previous = clearance;
+  }
+  close_run(inside, run);
+  scene.labels.push_back(
+      name_label(point(n - 1), r.scenario.own_ship.name.empty() ? "OS" : r.scenario.own_ship.name,
+                 pixel_scale(scene)));
+}
+
+void add_targets(Scene& scene, const SimResult& r, const SpacetimeScale& scale, float tube_radius) {
+  const float ui = pixel_scale(scene);
+  const auto indices = sample_indices(r.instants.size(), kCylinderSamples);
+  const Eigen::Vector3f eye = scene.camera.eye();
+  for (std::size_t j = 0; j < r.scenario.targets.size(); ++j) {
+    const TargetSpec& spec = r.scenario.targets[j];
+    if (r.instants.front().targets.size() <= j) break;
+    const float radius = static_cast<float>(m_to_nm(spec.radius_m));
+    Path3 centres;
+    for (std::size_t k : indices) centres.push_back(target_point(r, scale, k, j));
+
+    Mesh track;
+    track.role = Role::TargetTrack;
+    track.target = j;
+    track.colour = target_colour(spec);
+    add_tube(track, centres, 0.7f * tube_radius, kTargetTubeSides);
+    scene.meshes.push_back(std::move(track));
+
+    Mesh cylinder;
+    cylinder.role = Role::SafetyCylinder;
+    cylinder.target = j;
+    cylinder.colour = target_colour(spec, s52_alpha(3));
+    add_swept_circle(cylinder, centres, radius, kCylinderSides);
+    scene.meshes.push_back(std::move(cylinder));
+
+    auto outline = [&](Path3 points, float width_px) {
+      Polyline line;
+      line.role = Role::SafetyOutline;
+      line.target = j;
+      line.colour = target_colour(spec);
+      line.width_px = width_px * ui;
+      line.points = std::move(points);
+      scene.lines.push_back(std::move(line));
+    };
+    outline(horizontal_circle(centres.front(), radius, kCylinderSides), 1.2f);
+    outline(horizontal_circle(centres.back(), radius, kCylinderSides), 1.2f);
+    for (float a : silhouette_angles(centres, radius, eye)) {
+      Path3 generator;
+      for (const auto& c : centres)
+        generator.push_back(c + radius * Eigen::Vector3f(std::cos(a), std::sin(a), 0.0f));
+      outline(std::move(generator), 1.2f);
+    }
+    scene.labels.push_back(name_label(
+        centres.back(), spec.name.empty() ? "T" + std::to_string(j + 1) : spec.name, ui));
+  }
+}
+
+void add_key_frames(Scene& scene, const SimResult& r, const SpacetimeScale& scale,
+                    const GroundRect& g, float tube_radius) {
+  const float ui = pixel_scale(scene);
+  for (const auto& frame : r.keyframes) {
+    if (frame.instant >= r.instants.size()) continue;
+    const Instant& instant = r.instants[frame.instant];
+    const float z = scale.height_of(frame.t_s);
+    const Eigen::Vector3f c0(static_cast<float>(g.east_min_nm), static_cast<float>(g.north_min_nm),
+                             z);
+    const Eigen::Vector3f c1(static_cast<float>(g.east_max_nm), static_cast<float>(g.north_min_nm),
+                             z);
+    const Eigen::Vector3f c2(static_cast<float>(g.east_max_nm), static_cast<float>(g.north_max_nm),
+                             z);
+    const Eigen::Vector3f c3(static_cast<float>(g.east_min_nm), static_cast<float>(g.north_max_nm),
+                             z);
+    // A key frame at the start lies on the ground, which then stands in for its slice.
+    if (frame.t_s > 0.01 * r.instants.back().t_s) {
+      Mesh slice;
+      slice.role = Role::KeyFrameSlice;
+      slice.colour = palette_colour("CHGRF", 0.16f);
+      add_quad(slice, c0, c1, c2, c3, Eigen::Vector3f::UnitZ());
+      scene.meshes.push_back(std::move(slice));
+    }
+
+    auto line = [&](Path3 points, const Rgba& colour, float width_px,
+                    std::optional<std::size_t> target) {
+      Polyline l;
+      l.role = Role::KeyFrameOutline;
+      l.target = target;
+      l.colour = colour;
+      l.width_px = width_px * ui;
+      l.points = std::move(points);
+      scene.lines.push_back(std::move(l));
+    };
+    line({c0, c1, c2, c3, c0}, palette_colour("CHGRD"), 1.0f, std::nullopt);
+    for (std::size_t j = 0; j < r.scenario.targets.size() && j < instant.targets.size(); ++j) {
+      line(horizontal_circle(target_point(r, scale, frame.instant, j),
+                             static_cast<float>(m_to_nm(r.scenario.targets[j].radius_m)),
+                             kCylinderSides),
+           target_colour(r.scenario.targets[j]), 1.8f, j);
+    }
+    line(horizontal_circle(scale.point(instant.own.x_m, instant.own.y_m, frame.t_s),
+                           3.0f * tube_radius, 24),
+         palette_colour("SHIPS"), 2.0f, std::nullopt);
+
+    // The label sits off the slice corner rightmost on the screen, away from the time axis.
+    Eigen::Vector3f anchor = c0;
+    float right_x = -std::numeric_limits<float>::max();
+    for (const auto& c : {c0, c1, c2, c3}) {
+      const float x = project(scene.camera, scene.width_px, scene.height_px, c).px.x();
+      if (x > right_x) right_x = x, anchor = c;
+    }
+    Label label;
+    label.anchor = anchor;
+    label.offset_px = Eigen::Vector2f(10.0f * ui, 0.0f);
+    label.text =
+        std::string("(") + frame.label + ")  " + format_number(frame.t_s / 60.0, 0.1) + " min";
+    label.colour = palette_colour("CHBLK");
+    label.cap_height_px = 15.0f * ui;
+    label.v_align = VAlign::Middle;
+    scene.labels.push_back(label);
+  }
+}
+
+}  // namespace vochart::scene3d

@@ -1,0 +1,92 @@
+// Opens a real report in Debian's headless Chromium from a file URL: no console message (errors
+// and Content-Security-Policy refusals both land there), no request the page starts, every
+// figure decoded; saves a screenshot as a CI artifact in <build>/artifacts/.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <regex>
+
+#include "cli/cli_run.hpp"
+
+using namespace vochart::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kChromiumFlags =
+    " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-sync"
+    " --disable-background-networking --disable-component-update --disable-extensions"
+    " --hide-scrollbars --enable-logging=stderr --v=0";
+
+struct PageVisit {
+  std::string dom;
+  std::string log;
+  std::vector<std::string> page_requests;  ///< URLs whose initiator is the page
+};
+
+PageVisit visit(const fs::path& page, const fs::path& work) {
+  const std::string url = "file://" + fs::absolute(page).string();
+  const fs::path net = work / "net.json", dom = work / "dom.html", log = work / "chromium.log";
+  const std::string cmd = "timeout 120 chromium" + std::string(kChromiumFlags) + " --user-data-dir='" +
+                          (work / "profile").string() + "' --log-net-log='" + net.string() +
+                          "' --virtual-time-budget=5000 --dump-dom '" + url + "' >'" + dom.string() +
+                          "' 2>'" + log.string() + "'";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  PageVisit v{slurp(dom), slurp(log), {}};
+  // Chromium's own background requests have no origin; the page's carry its opaque file origin.
+  const auto netlog = nlohmann::json::parse(slurp(net), nullptr, false);
+  REQUIRE_FALSE(netlog.is_discarded());
+  for (const auto& event : netlog["events"]) {
+    if (!event.contains("params")) continue;
+    const auto& p = event["params"];
+    if (p.contains("url") && p.contains("initiator") && p["initiator"] != "not an origin") {
+      v.page_requests.push_back(p["url"].get<std::string>());
+    }
+  }
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("a report opens offline in headless Chromium without errors or requests", "[browser][report]") {
+  REQUIRE(std::system("command -v chromium >/dev/null") == 0);  // scripts/setup.sh installs it
+  const fs::path dir = fresh_dir("browser");
+  REQUIRE(run_vochart("report " + scenario_path("tian2015-scenario2.yaml") + " -o out", dir).exit_code == 0);
+  // Copied alone, the page must still work.
+  fs::create_directories(dir / "alone");
+  fs::copy_file(dir / "out/tian2015-scenario2/index.html", dir / "alone/report.html");
+
+  const PageVisit v = visit(dir / "alone/report.html", dir);
+  INFO(v.log);
+  CHECK(v.log.find(":CONSOLE") == std::string::npos);
+  CHECK(v.page_requests.empty());
+  std::smatch m;
+  REQUIRE(std::regex_search(v.dom, m, std::regex("data-images=\"(\\d+)/(\\d+)\"")));
+  CHECK(m[1] == m[2]);
+  CHECK(std::stoi(m[2]) >= 10);  // four key frames, the composite, five plots (and the 3D view)
+
+  const fs::path artifacts = fs::path(VOCHART_BUILD_DIR) / "artifacts";
+  fs::create_directories(artifacts);
+  const fs::path shot = artifacts / "report-tian2015-scenario2.png";
+  fs::remove(shot);
+  const std::string cmd = "timeout 120 chromium" + std::string(kChromiumFlags) + " --user-data-dir='" +
+                          (dir / "profile2").string() + "' --window-size=1280,3000 --screenshot='" +
+                          shot.string() + "' 'file://" + (dir / "alone/report.html").string() + "' >/dev/null 2>&1";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  CHECK(fs::file_size(shot) > 50000);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("the batch index opens in headless Chromium without errors or requests", "[browser][batch]") {
+  const fs::path dir = fresh_dir("browser-index");
+  fs::create_directories(dir / "in");
+  fs::copy_file(scenario_path("tian2015-scenario1.yaml"), dir / "in/a.yaml");
+  REQUIRE(run_vochart("batch in -o out", dir).exit_code == 0);
+  const PageVisit v = visit(dir / "out/index.html", dir);
+  INFO(v.log);
+  CHECK(v.log.find(":CONSOLE") == std::string::npos);
+  CHECK(v.page_requests.empty());
+  CHECK(v.dom.find("data-images=\"1/1\"") != std::string::npos);
+  fs::remove_all(dir);
+}

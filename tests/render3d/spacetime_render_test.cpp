@@ -1,0 +1,153 @@
+// Headless renders through OSMesa (llvmpipe in CI), checked by their pixels. Absent from a build
+// without OSMesa, whose behaviour unavailable_test.cpp checks instead.
+#include "vochart/render3d/gl_context.hpp"
+
+#if VOCHART_HAS_OSMESA
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+
+#include "render3d/png_decode.hpp"
+#include "scene3d/test_scenarios.hpp"
+#include "vochart/core/errors.hpp"
+#include "vochart/render3d/renderer.hpp"
+#include "vochart/render3d/spacetime.hpp"
+
+using namespace vochart;
+using namespace vochart::render3d;
+
+namespace {
+
+struct Rgb {
+  int r, g, b;
+};
+
+Rgb pixel(const RgbaImage& image, int x, int y) {
+  const auto p =
+      image.at(std::clamp(x, 0, image.width_px - 1), std::clamp(y, 0, image.height_px - 1));
+  return {p[0], p[1], p[2]};
+}
+
+// The danger colour DNGHL (#EA5471) as lighting leaves it on an opaque tube: strong red, little
+// green. The translucent static cylinder (DNGHL at 25 % over the sea) stays far paler.
+bool is_danger(const Rgb& c) { return c.r > 150 && c.g < 120 && c.b < 150 && c.r - c.g > 80; }
+bool is_own_ship(const Rgb& c) { return c.r < 70 && c.g < 70 && c.b < 70; }  // SHIPS black, lit
+
+template <typename Predicate>
+bool any_near(const RgbaImage& image, const Eigen::Vector2f& at, int radius_px,
+              Predicate predicate) {
+  for (int dy = -radius_px; dy <= radius_px; ++dy) {
+    for (int dx = -radius_px; dx <= radius_px; ++dx) {
+      if (predicate(pixel(image, static_cast<int>(at.x()) + dx, static_cast<int>(at.y()) + dy)))
+        return true;
+    }
+  }
+  return false;
+}
+
+// Where instant k of the own track lands on the figure.
+Eigen::Vector2f own_on_screen(const SimResult& result, const scene3d::Scene& scene, std::size_t k) {
+  const auto scale = scene3d::spacetime_scale(result, {});
+  const auto& own = result.instants[k].own;
+  return scene3d::project(scene.camera, scene.width_px, scene.height_px,
+                          scale.point(own.x_m, own.y_m, result.instants[k].t_s))
+      .px;
+}
+
+}  // namespace
+
+TEST_CASE("this build has the OSMesa context", "[render3d][gl]") {
+  STATIC_REQUIRE(kHasOsmesa);
+  CHECK(is_available());
+  const auto context = create_offscreen_context(64, 48);
+  CHECK(context->width_px() == 64);
+  CHECK_FALSE(context->renderer_name().empty());
+}
+
+TEST_CASE(
+    "a headless render shows the page at its corners and the own track in the own-ship colour",
+    "[render3d][gl][pixels]") {
+  const SimResult result = test::scenario2_run();
+  const scene3d::Scene scene = scene3d::build_spacetime_scene(result, {});
+  const RgbaImage image = render_spacetime_image(result);
+  REQUIRE(image.width_px == 1600);
+  REQUIRE(image.height_px == 1200);
+  for (const auto& [x, y] : {std::pair{0, 0}, {1599, 0}, {0, 1199}, {1599, 1199}}) {
+    const Rgb c = pixel(image, x, y);
+    INFO("corner " << x << "," << y);
+    CHECK(c.r == 255);
+    CHECK(c.g == 255);
+    CHECK(c.b == 255);
+  }
+  // Sample the track away from its ends (labels) and key frames (slice rings around it).
+  int dark = 0, samples = 0;
+  for (double f : {0.15, 0.3, 0.45, 0.6, 0.7, 0.85}) {
+    const auto k = static_cast<std::size_t>(f * static_cast<double>(result.instants.size() - 1));
+    ++samples;
+    if (any_near(image, own_on_screen(result, scene, k), 2, is_own_ship)) ++dark;
+  }
+  CHECK(dark == samples);
+}
+
+TEST_CASE("a run made to collide shows its violation in the danger colour",
+          "[render3d][gl][pixels]") {
+  const SimResult result = test::collision_run();
+  REQUIRE(result.outcomes.at(0).violated);
+  const scene3d::Scene scene = scene3d::build_spacetime_scene(result, {});
+  const RgbaImage image = render_spacetime_image(result);
+  // The instant of closest approach lies inside the circle.
+  const std::size_t k = result.instant_at(result.outcomes[0].t_min_distance_s);
+  CHECK(any_near(image, own_on_screen(result, scene, k), 2, is_danger));
+  // Early on the track is still outside: own-ship colour there.
+  CHECK(any_near(image, own_on_screen(result, scene, result.instants.size() / 8), 2, is_own_ship));
+}
+
+TEST_CASE("the same run renders the same pixels every time", "[render3d][gl][stability]") {
+  const SimResult result = test::collision_run();
+  scene3d::SpacetimeOptions options;
+  options.width_px = 640;
+  options.height_px = 480;
+  const RgbaImage first = render_spacetime_image(result, options);
+  const RgbaImage second = render_spacetime_image(result, options);
+  REQUIRE(first.rgba.size() == second.rgba.size());
+  int worst = 0;
+  double total = 0.0;
+  for (std::size_t i = 0; i < first.rgba.size(); ++i) {
+    const int d = std::abs(int{first.rgba[i]} - int{second.rgba[i]});
+    worst = std::max(worst, d);
+    total += d;
+  }
+  CHECK(worst <= 8);
+  CHECK(total / static_cast<double>(first.rgba.size()) < 0.05);
+}
+
+TEST_CASE("scenario 2 is written as a PNG of the chosen size", "[render3d][gl][png]") {
+  const SimResult result = test::scenario2_run();
+  scene3d::SpacetimeOptions options;
+  options.width_px = 800;
+  options.height_px = 600;
+  const auto path = std::filesystem::temp_directory_path() / "vochart-spacetime-s2-test.png";
+  write_spacetime_png(result, path, options);
+  REQUIRE(std::filesystem::exists(path));
+  std::vector<unsigned char> bytes(std::filesystem::file_size(path));
+  {
+    std::FILE* file = std::fopen(path.c_str(), "rb");
+    REQUIRE(file != nullptr);
+    CHECK(std::fread(bytes.data(), 1, bytes.size(), file) == bytes.size());
+    std::fclose(file);
+  }
+  const RgbaImage decoded = test::decode_png(bytes);
+  CHECK(decoded.width_px == 800);
+  CHECK(decoded.height_px == 600);
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("a renderer refuses a scene of another size", "[render3d][gl]") {
+  const scene3d::Scene scene = scene3d::build_spacetime_scene(test::collision_run(), {});
+  OffscreenRenderer renderer(320, 240, 1);
+  CHECK_THROWS_AS(renderer.render(scene), InputError);
+}
+
+#endif  // VOCHART_HAS_OSMESA
