@@ -28,7 +28,7 @@ std::vector<TargetView> traffic(int n, double bearing_from_deg, double bearing_t
 
 void BM_Decision(benchmark::State& state) {
   const auto targets = traffic(static_cast<int>(state.range(0)), 20.0, 160.0);
-  const OwnView own{{0.0, 0.0}, 90.0, 6.0};
+  const OwnView own{{0.0, 0.0}, 90.0, 6.0, 90.0};
   const AvoidanceSettings settings;
   for (auto _ : state) benchmark::DoNotOptimize(decide(settings, own, targets));
   state.SetItemsProcessed(state.iterations() * state.range(0));
@@ -38,7 +38,7 @@ BENCHMARK(BM_Decision)->Arg(1)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kM
 // The fallback: targets all round, so no course is admissible and ψd maximises the least DCPA.
 void BM_DecisionNoAdmissible(benchmark::State& state) {
   const auto targets = traffic(static_cast<int>(state.range(0)), 0.0, 360.0);
-  const OwnView own{{0.0, 0.0}, 90.0, 6.0};
+  const OwnView own{{0.0, 0.0}, 90.0, 6.0, 90.0};
   const AvoidanceSettings settings;
   if (!decide(settings, own, targets).admissible_empty) state.SkipWithError("admissible set not empty");
   for (auto _ : state) benchmark::DoNotOptimize(decide(settings, own, targets));

@@ -19,6 +19,7 @@ packages=(
   libbenchmark-dev       # benchmarks
   libxml2-utils          # xmllint: tests check that junit.xml parses
   chromium               # the browser test opens a report headless
+  ffmpeg                 # vochart animate --format mp4 pipes frames to it; tests check with ffprobe
 )
 
 # One dpkg-query for all: packages it does not list, or lists as not installed, are missing.

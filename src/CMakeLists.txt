@@ -98,6 +98,12 @@ if(VOCHART_HAS_OSMESA)
 endif()
 # --- end space-time -----------------------------------------------------------------------------
 
+# --- replays (issue 6): vochart_anim ---------------------------------------------------------------
+# Frame schedule, letterboxed frames, the APNG writer (PNG pieces from the Cairo library) and the
+# ffmpeg pipe for MP4; ffmpeg is found on PATH at run time, never linked.
+vochart_library(vochart_anim DIRS anim PUBLIC_DEPS vochart_render_cairo)
+# --- end replays ----------------------------------------------------------------------------------
+
 # Files compiled into the binary, so that `vochart` works from any folder: the paper's
 # scenarios (the embedded default) and the report templates.
 function(vochart_embed output function namespace header)
@@ -120,6 +126,8 @@ set(templates_cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_templates.cpp)
 vochart_embed(${templates_cpp} embedded_templates vochart::report report/embedded_templates.hpp
               ${PROJECT_SOURCE_DIR}/templates/scenario.html.mustache
               ${PROJECT_SOURCE_DIR}/templates/index.html.mustache
+              ${PROJECT_SOURCE_DIR}/templates/player.html.mustache
+              ${PROJECT_SOURCE_DIR}/templates/replay.html.mustache
               ${PROJECT_SOURCE_DIR}/templates/style.css)
 
 # HTML reports: narrative, pages, batch index and JUnit; no Cairo (figures come in as data URIs).
@@ -132,7 +140,7 @@ file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_library(vochart_cli STATIC ${cli_sources} ${embedded_cpp})
 target_include_directories(vochart_cli PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(vochart_cli PRIVATE VOCHART_VERSION="${PROJECT_VERSION}")
-target_link_libraries(vochart_cli PUBLIC vochart_io vochart_report vochart_render_cairo vochart_render_gl PRIVATE vochart_warnings CLI11::CLI11 fmt::fmt
+target_link_libraries(vochart_cli PUBLIC vochart_io vochart_report vochart_render_cairo vochart_render_gl vochart_anim PRIVATE vochart_warnings CLI11::CLI11 fmt::fmt
                       nlohmann_json::nlohmann_json)
 
 add_executable(vochart main.cpp)

@@ -24,7 +24,7 @@ vochart_test_suite(sim LIBS vochart_io)
 vochart_test_suite(io LIBS vochart_io)
 vochart_test_suite(report LIBS vochart_report)
 vochart_test_suite(cli LIBS vochart_io nlohmann_json::nlohmann_json)
-vochart_test_suite(browser LIBS nlohmann_json::nlohmann_json)
+vochart_test_suite(browser LIBS vochart_anim vochart_io nlohmann_json::nlohmann_json)
 # --- chart + render tests (issue 3) ---
 vochart_test_suite(chart LIBS vochart_chart vochart_io nlohmann_json::nlohmann_json)
 vochart_test_suite(render LIBS vochart_render_cairo vochart_io PkgConfig::LIBDEFLATE)
@@ -37,6 +37,10 @@ vochart_test_suite(render3d LIBS vochart_render_gl vochart_io PkgConfig::LIBDEFL
 add_executable(vochart_spacetime_preview ${CMAKE_CURRENT_SOURCE_DIR}/render3d/tools/spacetime_preview.cpp)
 target_link_libraries(vochart_spacetime_preview PRIVATE vochart_render_gl vochart_io vochart_warnings)
 # --- end space-time ---
+
+# --- replay tests (issue 6) ---
+vochart_test_suite(anim LIBS vochart_anim vochart_io PkgConfig::LIBDEFLATE)
+# --- end replay ---
 
 # The core must never see rendering, YAML or templates (STYLE.md): grep its headers and sources.
 add_test(NAME "architecture: core includes no rendering, YAML or template headers"

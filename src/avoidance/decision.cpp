@@ -26,10 +26,10 @@ double least_miss_m(const OwnView& own, std::span<const TargetView> targets,
 
 // Fallback when no course is admissible (MODEL.md §4 edge cases): the course that maximises the
 // smallest future miss distance, searched every 5° and then every 0.25° around the best; ties go
-// to the course nearest the current one (the search walks outward from it, starboard first).
+// to the course nearest the reference (the search walks outward from it, starboard first).
 double max_min_miss_course(const OwnView& own, std::span<const TargetView> targets,
                            const std::vector<TargetAssessment>& assessed) {
-  double best_course = wrap_360(own.course_deg);
+  double best_course = wrap_360(own.reference_course_deg);
   double best_miss = -1.0;
   auto search = [&](double centre, double step, int half_count) {
     for (int i = 0; i <= 2 * half_count; ++i) {
@@ -57,6 +57,7 @@ Decision decide(const AvoidanceSettings& settings, const OwnView& own,
                 std::span<const TargetView> targets) {
   Decision decision;
   decision.course_deg = wrap_360(own.course_deg);
+  decision.reference_course_deg = wrap_360(own.reference_course_deg);
   ObstacleOptions options;
   if (settings.tcpa_horizon_s) options.time_horizon_s = *settings.tcpa_horizon_s;
   const Eigen::Vector2d own_velocity = velocity_vector(own.speed_mps, own.course_deg);
@@ -84,7 +85,7 @@ Decision decide(const AvoidanceSettings& settings, const OwnView& own,
   decision.forbidden = CourseSet::from_arcs(std::move(forbidden_arcs));
   const CourseSet blocked = decision.forbidden.expanded(settings.margin_deg);
   decision.admissible = blocked.complement();
-  const std::optional<double> nearest = nearest_outside(blocked, decision.course_deg);
+  const std::optional<double> nearest = nearest_outside(blocked, decision.reference_course_deg);
   decision.admissible_empty = !nearest.has_value();
   decision.demanded_course_deg =
       nearest ? *nearest : max_min_miss_course(own, targets, decision.targets);

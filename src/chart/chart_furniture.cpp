@@ -147,8 +147,10 @@ void draw_furniture(const FrameContext& c) {
   c.add(Layer::Text, "scale-bar:label", c.labels.fixed(s));
   c.labels.block({x0, y0, segments * seg_mm, bar_h});
 
-  // Panel label, top-right: "(b) t = 118.0 s".
-  Text label = c.text(fmt::format("({}) t = {}", c.frame.label, format_time(c.now.t_s)), 1.0, true);
+  // Panel label, top-right: "(b) t = 118.0 s"; replay frames between key frames (label '\0') show
+  // only the time.
+  const std::string time = "t = " + format_time(c.now.t_s);
+  Text label = c.text(c.frame.label == '\0' ? time : fmt::format("({}) {}", c.frame.label, time), 1.0, true);
   label.anchor = {a.right_mm() - edge, a.y_mm + edge};
   label.align = Anchor::TopRight;
   label.backing = FillStyle{st.page, 0.85};

@@ -4,6 +4,7 @@
 
 #include <iostream>
 
+#include "cli/animate_command.hpp"
 #include "cli/render_command.hpp"
 #include "cli/report_command.hpp"
 #include "cli/simulate_command.hpp"
@@ -50,6 +51,8 @@ int run(int argc, char** argv) {
   auto* report_cmd = add_report_subcommand(app, report_options);
   ReportOptions batch_options;
   auto* batch_cmd = add_batch_subcommand(app, batch_options);
+  AnimateOptions animate_options;
+  auto* animate_cmd = add_animate_subcommand(app, animate_options);
 
   try {
     app.parse(argc, argv);
@@ -70,6 +73,7 @@ int run(int argc, char** argv) {
     if (validate_cmd->parsed()) return validate(validate_files);
     if (render_cmd->parsed()) return run_render(render_options);
     if (report_cmd->parsed()) return run_report(report_options);
+    if (animate_cmd->parsed()) return run_animate(animate_options);
     if (batch_cmd->parsed()) return run_batch(load_inputs(batch_options.scenarios), batch_options);
     return run_batch(load_embedded(), ReportOptions{});
   } catch (const InputError& e) {

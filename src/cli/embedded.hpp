@@ -1,15 +1,11 @@
 #pragma once
-// Files compiled into the binary at build time (cmake/embed_files.cmake).
+// Scenario files compiled into the binary at build time (cmake/embed_files.cmake).
 
-#include <string_view>
 #include <vector>
 
-namespace vochart::cli {
+#include "embedded_file.hpp"
 
-struct EmbeddedFile {
-  std::string_view name;
-  std::string_view text;
-};
+namespace vochart::cli {
 
 /// Every file of scenarios/ (the paper's and the Imazu set), sorted by path: the embedded
 /// default of `vochart` with no arguments.

@@ -10,6 +10,7 @@
 #include "cli/figures.hpp"
 #include "cli/parallel.hpp"
 #include "cli/progress.hpp"
+#include "cli/replay_player.hpp"
 #include "cli/simulate_command.hpp"
 #include "cli/staged_folder.hpp"
 #include "vochart/chart/keyframe_chart.hpp"
@@ -100,6 +101,11 @@ Written write_scenario_report(const LoadedScenario& loaded, const ReportOptions&
                                     "passes the cylinders swept by the targets' safety circles."};
     page.files.push_back({"spacetime.png", "spacetime.png"});
   }
+  if (o.replay) {
+    const PlayerSettings settings{o.player_every_s, 10, anim::parse_frame_size(o.player_size, "--player-size"),
+                                  o.frames_beside, ro.palette};
+    page.replay = build_player(r, settings, folder.path(), figure_threads, false);
+  }
   for (const FigureJob& job : jobs) {
     for (const char* ext : {"png", "svg", "pdf"}) page.files.push_back({job.name + "." + ext, job.name + "." + ext});
   }
@@ -128,6 +134,11 @@ void add_common_options(CLI::App* cmd, ReportOptions& o) {
   cmd->add_option("--templates", o.templates, "Folder with scenario.html.mustache, index.html.mustache, style.css");
   cmd->add_option("--palette", o.palette, "day, dusk, night or print (default: day)");
   cmd->add_option("--seed", o.seed, "Seed for the target course noise, overriding the scenarios'");
+  cmd->add_option("--player-every", o.player_every_s, "Replay player: simulated seconds per frame (default 10)")
+      ->check(CLI::Range(0.1, 1e6));
+  cmd->add_option("--player-size", o.player_size, "Replay player frame size WxH in px (default 640x480)");
+  cmd->add_flag("--frames-beside", o.frames_beside,
+                "Replay player frames as frames/NNNN.png beside index.html (relative links), not embedded");
 }
 
 std::size_t jobs_of(const ReportOptions& o) { return o.jobs == 0 ? default_jobs() : o.jobs; }
@@ -135,9 +146,11 @@ std::size_t jobs_of(const ReportOptions& o) { return o.jobs == 0 ? default_jobs(
 }  // namespace
 
 CLI::App* add_report_subcommand(CLI::App& app, ReportOptions& o) {
+  o.replay = true;  // one page: worth the few seconds; a batch asks with --replay
   auto* cmd = app.add_subcommand("report", "Simulate, render and write a self-contained HTML page per scenario");
   cmd->add_option("scenarios", o.scenarios, "Scenario files or folders of *.yaml")->required();
   add_common_options(cmd, o);
+  cmd->add_flag("!--no-replay", o.replay, "Leave the replay player out of the page");
   return cmd;
 }
 
@@ -147,11 +160,13 @@ CLI::App* add_batch_subcommand(CLI::App& app, ReportOptions& o) {
   add_common_options(cmd, o);
   cmd->add_option("-j,--jobs", o.jobs, "Scenarios run at once (default: every core)")->check(CLI::Range(1, 256));
   cmd->add_flag("--check", o.check, "Exit 1 when any scenario failed (a distance below R or no admissible course)");
+  cmd->add_flag("--replay", o.replay, "Add the replay player to every page (slower; off by default in a batch)");
   return cmd;
 }
 
 int run_report(const ReportOptions& o) {
   chart::palette(o.palette);  // an unknown palette is an error before anything is written
+  anim::parse_frame_size(o.player_size, "--player-size");
   const report::Templates templates = report::load_templates(o.templates);
   for (const LoadedScenario& loaded : load_inputs(o.scenarios)) {
     const Written w = write_scenario_report(loaded, o, templates, jobs_of(o));
@@ -163,6 +178,7 @@ int run_report(const ReportOptions& o) {
 
 int run_batch(std::vector<LoadedScenario> scenarios, const ReportOptions& o) {
   chart::palette(o.palette);
+  anim::parse_frame_size(o.player_size, "--player-size");
   const report::Templates templates = report::load_templates(o.templates);
   std::vector<Written> written(scenarios.size());
   Progress progress(scenarios.size(), stderr_is_terminal());

@@ -24,6 +24,10 @@ struct ReportOptions {
   std::size_t jobs = 0;      ///< 0: every core
   bool check = false;        ///< batch: exit 1 when any scenario failed
   bool spacetime = true;     ///< add the 3D space-time view when the build has it
+  bool replay = false;       ///< add the replay player (`report` turns it on; batch: --replay)
+  double player_every_s = 10.0;      ///< simulated seconds between player frames
+  std::string player_size = "640x480";
+  bool frames_beside = false;        ///< player frames in frames/ beside index.html, not embedded
 };
 
 CLI::App* add_report_subcommand(CLI::App& app, ReportOptions& options);

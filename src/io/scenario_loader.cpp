@@ -95,7 +95,8 @@ TargetSpec read_target(const YamlReader& r, double default_radius_m) {
 
 void read_avoidance(const YamlReader& r, AvoidanceSettings& a) {
   if (!r.node().IsDefined() || r.node().IsNull()) return;
-  r.expect_map({"policy", "margin_deg", "action_range_m", "tcpa_horizon_s", "action_tolerance_deg"});
+  r.expect_map({"policy", "margin_deg", "action_range_m", "tcpa_horizon_s", "action_tolerance_deg",
+                "reference_course"});
   const std::string policy = r.text_or("policy", "nearest-current");
   r.require(policy == "nearest-current", "policy",
             "unknown policy '" + policy + "' (known: nearest-current)");
@@ -107,6 +108,10 @@ void read_avoidance(const YamlReader& r, AvoidanceSettings& a) {
   a.tcpa_horizon_s = r.optional_number("tcpa_horizon_s");
   r.require(!a.tcpa_horizon_s || *a.tcpa_horizon_s > 0.0, "tcpa_horizon_s", "must be positive");
   a.action_tolerance_deg = r.number_or("action_tolerance_deg", a.action_tolerance_deg);
+  const std::string reference = r.text_or("reference_course", "set");
+  r.require(reference == "set" || reference == "current", "reference_course",
+            "expected 'set' (the autopilot's set course) or 'current' (the heading), found '" + reference + "'");
+  a.reference = reference == "set" ? AvoidanceSettings::Reference::SetCourse : AvoidanceSettings::Reference::Current;
   r.require(a.action_tolerance_deg >= 0.0, "action_tolerance_deg", "must not be negative");
 }
 

@@ -150,13 +150,17 @@ void xrgb_row_to_rgb(const PaintedImage& image, int y, std::uint8_t* out) {
 
 }  // namespace
 
-Raster rasterize(const chart::DisplayList& list, const chart::Palette& palette, double dpi) {
+void rasterize_into(const chart::DisplayList& list, const chart::Palette& palette, double dpi, Raster& r) {
   const PaintedImage image = paint_image(list, palette, dpi);
-  Raster r;
   r.width = image.width;
   r.height = image.height;
   r.rgb.resize(static_cast<std::size_t>(r.width) * static_cast<std::size_t>(r.height) * 3);
   for (int y = 0; y < r.height; ++y) xrgb_row_to_rgb(image, y, r.rgb.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(r.width) * 3);
+}
+
+Raster rasterize(const chart::DisplayList& list, const chart::Palette& palette, double dpi) {
+  Raster r;
+  rasterize_into(list, palette, dpi, r);
   return r;
 }
 

@@ -1,4 +1,5 @@
-// A small PNG writer: 8-bit RGB, one IDAT, zlib by libdeflate. Cairo's own writer spends most of
+// A small PNG writer: 8-bit RGB, one IDAT, zlib by libdeflate; its pieces (chunks, IHDR, the image
+// data) are public for the animated PNG writer. Cairo's own writer spends most of
 // a key frame's time in zlib; libdeflate at level 1 without row filters is about six times faster
 // and decodes to the same pixels (measured before this work, ECDIS chart 1600 × 1200).
 #include <libdeflate.h>
@@ -7,7 +8,9 @@
 #include <cstdlib>
 #include <memory>
 
+#include "vochart/core/check.hpp"
 #include "vochart/core/errors.hpp"
+#include "vochart/render/png_chunks.hpp"
 #include "render/png_encoder.hpp"
 
 namespace vochart::render {
@@ -18,14 +21,6 @@ void put_u32(std::string& out, std::uint32_t v) {
   for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<char>((v >> shift) & 0xFF));
 }
 
-void put_chunk(std::string& out, const char (&type)[5], const std::uint8_t* data, std::size_t size) {
-  put_u32(out, static_cast<std::uint32_t>(size));
-  const std::size_t start = out.size();
-  out.append(type, 4);
-  out.append(reinterpret_cast<const char*>(data), size);
-  const auto* typed = reinterpret_cast<const std::uint8_t*>(out.data() + start);
-  put_u32(out, libdeflate_crc32(0, typed, size + 4));
-}
 
 std::uint8_t paeth(int a, int b, int c) {
   const int p = a + b - c;
@@ -80,12 +75,9 @@ std::size_t zlib_compress(const std::vector<std::uint8_t>& data, int level, std:
   return size;
 }
 
-}  // namespace
-
-namespace detail {
-
-std::string encode_png_rows(int width, int height, const std::function<void(int, std::uint8_t*)>& row,
-                            PngCompression compression) {
+// The zlib stream of the filtered rows, in scratch(1); returns its size.
+std::size_t compress_rows(int width, int height, const std::function<void(int, std::uint8_t*)>& row,
+                          PngCompression compression) {
   const std::size_t row_bytes = static_cast<std::size_t>(width) * 3;
   const std::size_t rows = static_cast<std::size_t>(height);
   std::vector<std::uint8_t>& plain = scratch(0);
@@ -113,19 +105,52 @@ std::string encode_png_rows(int width, int height, const std::function<void(int,
       zsize = asize;
     }
   }
+  return zsize;
+}
 
-  std::string png("\x89PNG\r\n\x1a\n", 8);
-  std::array<std::uint8_t, 13> ihdr{};
-  for (int k = 0; k < 4; ++k) {
-    ihdr[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(static_cast<std::uint32_t>(width) >> (24 - 8 * k));
-    ihdr[static_cast<std::size_t>(4 + k)] = static_cast<std::uint8_t>(static_cast<std::uint32_t>(height) >> (24 - 8 * k));
-  }
-  ihdr[8] = 8;  // bit depth
-  ihdr[9] = 2;  // colour type RGB; compression, filter method and interlace stay 0
+}  // namespace
+
+void append_png_chunk(std::string& out, std::string_view type, std::string_view data) {
+  VOCHART_CHECK(type.size() == 4, "a PNG chunk type has four letters, got '" + std::string(type) + "'");
+  put_u32(out, static_cast<std::uint32_t>(data.size()));
+  const std::size_t start = out.size();
+  out.append(type);
+  out.append(data);
+  const auto* typed = reinterpret_cast<const std::uint8_t*>(out.data() + start);
+  put_u32(out, libdeflate_crc32(0, typed, data.size() + 4));
+}
+
+std::string png_ihdr(int width_px, int height_px) {
+  std::string ihdr;
+  put_u32(ihdr, static_cast<std::uint32_t>(width_px));
+  put_u32(ihdr, static_cast<std::uint32_t>(height_px));
+  ihdr.push_back(8);  // bit depth
+  ihdr.push_back(2);  // colour type RGB
+  ihdr.append(3, '\0');  // compression, filter method, interlace
+  return ihdr;
+}
+
+std::string png_image_data(const Raster& raster, PngCompression compression) {
+  const std::size_t row_bytes = static_cast<std::size_t>(raster.width) * 3;
+  const std::size_t size = compress_rows(raster.width, raster.height, [&](int y, std::uint8_t* out) {
+    const std::uint8_t* in = raster.rgb.data() + static_cast<std::size_t>(y) * row_bytes;
+    std::copy(in, in + row_bytes, out);
+  }, compression);
+  const std::vector<std::uint8_t>& zlib = scratch(1);
+  return std::string(reinterpret_cast<const char*>(zlib.data()), size);
+}
+
+namespace detail {
+
+std::string encode_png_rows(int width, int height, const std::function<void(int, std::uint8_t*)>& row,
+                            PngCompression compression) {
+  const std::size_t zsize = compress_rows(width, height, row, compression);
+  const std::vector<std::uint8_t>& zlib = scratch(1);
+  std::string png(kPngSignature);
   png.reserve(zsize + 64);
-  put_chunk(png, "IHDR", ihdr.data(), ihdr.size());
-  put_chunk(png, "IDAT", zlib.data(), zsize);
-  put_chunk(png, "IEND", nullptr, 0);
+  append_png_chunk(png, "IHDR", png_ihdr(width, height));
+  append_png_chunk(png, "IDAT", std::string_view(reinterpret_cast<const char*>(zlib.data()), zsize));
+  append_png_chunk(png, "IEND", "");
   return png;
 }
 

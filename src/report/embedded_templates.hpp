@@ -1,15 +1,11 @@
 #pragma once
 // The files of templates/, compiled in (cmake/embed_files.cmake).
 
-#include <string_view>
 #include <vector>
 
-namespace vochart::report {
+#include "embedded_file.hpp"
 
-struct EmbeddedFile {
-  std::string_view name;
-  std::string_view text;
-};
+namespace vochart::report {
 
 const std::vector<EmbeddedFile>& embedded_templates();
 

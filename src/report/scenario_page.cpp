@@ -132,6 +132,8 @@ std::string render_scenario_page(const ScenarioPage& page, const Templates& temp
   if (page.composite) data.set("composite", figure(*page.composite));
   data.set("plots", list_of(page.plots, figure));
   if (page.spacetime) data.set("spacetime", figure(*page.spacetime));
+  if (page.replay) data.set("replay", render_player(*page.replay, r, templates));
+  data.set("img_src_extra", page.replay ? player_image_sources(*page.replay) : "");
 
   data.set("timeline", list_of(timeline(r), [](const TimelineEntry& e) {
     Data d;

@@ -31,6 +31,7 @@ SimState::SimState(const World& world)
   own.x_m = sc.own_ship.position_m.x();
   own.y_m = sc.own_ship.position_m.y();
   own.course_deg = wrap_360(sc.own_ship.course_deg);
+  set_course_deg = own.course_deg;
   for (std::size_t i = 0; i < sc.targets.size(); ++i) {
     const TargetSpec& t = sc.targets[i];
     const CourseNoise noise = t.is_static ? CourseNoise{0.0, 0.0} : sc.noise;
@@ -55,8 +56,12 @@ Instant step(const World& world, SimState& state) {
     views.push_back({target.position_m(), target.velocity_mps(), sc.targets[i].radius_m});
     instant.targets.push_back({target.position_m(), target.velocity_mps(), target.course_deg()});
   }
-  const OwnView own_view{{state.own.x_m, state.own.y_m}, state.own.course_deg, sc.own_ship.speed_mps};
+  const double reference = sc.avoidance.reference == AvoidanceSettings::Reference::SetCourse
+                               ? state.set_course_deg
+                               : state.own.course_deg;
+  const OwnView own_view{{state.own.x_m, state.own.y_m}, state.own.course_deg, sc.own_ship.speed_mps, reference};
   instant.decision = decide(sc.avoidance, own_view, views);
+  state.set_course_deg = instant.decision.demanded_course_deg;
   instant.demanded_rudder_deg = state.autopilot.update(instant.decision.demanded_course_deg,
                                                        state.own.course_deg, state.own.rudder_deg);
 

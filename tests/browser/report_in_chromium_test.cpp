@@ -8,6 +8,9 @@
 #include <regex>
 
 #include "cli/cli_run.hpp"
+#include "vochart/anim/schedule.hpp"
+#include "vochart/io/scenario_loader.hpp"
+#include "vochart/sim/simulator.hpp"
 
 using namespace vochart::test;
 namespace fs = std::filesystem;
@@ -25,8 +28,8 @@ struct PageVisit {
   std::vector<std::string> page_requests;  ///< URLs whose initiator is the page
 };
 
-PageVisit visit(const fs::path& page, const fs::path& work) {
-  const std::string url = "file://" + fs::absolute(page).string();
+PageVisit visit(const fs::path& page, const fs::path& work, const std::string& query = "") {
+  const std::string url = "file://" + fs::absolute(page).string() + query;
   const fs::path net = work / "net.json", dom = work / "dom.html", log = work / "chromium.log";
   const std::string cmd = "timeout 120 chromium" + std::string(kChromiumFlags) + " --user-data-dir='" +
                           (work / "profile").string() + "' --log-net-log='" + net.string() +
@@ -88,5 +91,51 @@ TEST_CASE("the batch index opens in headless Chromium without errors or requests
   CHECK(v.log.find(":CONSOLE") == std::string::npos);
   CHECK(v.page_requests.empty());
   CHECK(v.dom.find("data-images=\"1/1\"") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("the report's replay player steps to a frame and shows its time", "[browser][replay]") {
+  const fs::path dir = fresh_dir("browser-replay");
+  REQUIRE(run_vochart("report " + scenario_path("tian2015-scenario2.yaml") + " -o out --player-every 10", dir).exit_code == 0);
+  // The expected frames, from the library rather than from the page.
+  const vochart::SimResult run = vochart::simulate(vochart::io::load_scenario_file(scenario_path("tian2015-scenario2.yaml")));
+  const auto frames = vochart::anim::frame_schedule(run, 10.0);
+  const vochart::KeyFrame& b = run.keyframes.at(1);
+  const std::size_t at_b = vochart::anim::frame_nearest(frames, b.t_s);
+  char expected_b[64];
+  std::snprintf(expected_b, sizeof expected_b, "(b) t = %.1f s", b.t_s);
+  const std::size_t plain = at_b + 1;
+  REQUIRE(frames.at(plain).keyframe_label == '\0');
+  char expected_plain[64];
+  std::snprintf(expected_plain, sizeof expected_plain, "t = %.1f s", frames[plain].t_s);
+
+  for (const auto& [index, text] : {std::pair{at_b, std::string(expected_b)}, std::pair{plain, std::string(expected_plain)}}) {
+    const PageVisit v = visit(dir / "out/tian2015-scenario2/index.html", dir, "?frame=" + std::to_string(index));
+    INFO(v.log);
+    CHECK(v.log.find(":CONSOLE") == std::string::npos);
+    CHECK(v.page_requests.empty());
+    CHECK(v.dom.find("data-frame=\"" + std::to_string(index) + "\"") != std::string::npos);
+    CHECK(v.dom.find("data-frames=\"" + std::to_string(frames.size()) + "\"") != std::string::npos);
+    CHECK(v.dom.find("<span id=\"player-time\">" + text + "</span>") != std::string::npos);
+    std::smatch m;
+    REQUIRE(std::regex_search(v.dom, m, std::regex("data-images=\"(\\d+)/(\\d+)\"")));
+    CHECK(m[1] == m[2]);
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("the stand-alone replay page works offline with its frames beside it", "[browser][replay]") {
+  const fs::path dir = fresh_dir("browser-replay-beside");
+  REQUIRE(run_vochart("animate " + scenario_path("tian2015-scenario1.yaml") +
+                          " --format html --frames-beside --every 60 --player-size 320x240 -o out",
+                      dir).exit_code == 0);
+  const fs::path page = dir / "out/tian2015-scenario1/replay.html";
+  REQUIRE(fs::exists(page));
+  REQUIRE(fs::exists(dir / "out/tian2015-scenario1/frames/0003.png"));
+  const PageVisit v = visit(page, dir, "?frame=3");
+  INFO(v.log);
+  CHECK(v.log.find(":CONSOLE") == std::string::npos);
+  CHECK(v.dom.find("data-frame=\"3\"") != std::string::npos);
+  CHECK(v.dom.find("src=\"frames/0003.png\"") != std::string::npos);
   fs::remove_all(dir);
 }

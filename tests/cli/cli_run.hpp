@@ -41,6 +41,15 @@ inline std::filesystem::path fresh_dir(const std::string& name) {
   return dir;
 }
 
+/// A head-on encounter that the own ship sees too late (action range 400 m): it enters TS1's circle.
+inline const char* kCollidingScenario = R"(name: collide
+duration_s: 300
+avoidance: {action_range_m: 400}
+own_ship: {x_m: 0, y_m: 0, course_deg: 0, speed_mps: 6}
+targets:
+  - {name: TS1, x_m: 3000, y_m: 0, course_deg: 180, speed_mps: 6}
+)";
+
 inline std::string scenario_path(const std::string& name) {
   return std::string(VOCHART_SOURCE_DIR) + "/scenarios/" + name;
 }

@@ -18,13 +18,6 @@ std::string scenario(const std::string& name) { return scenario_path(name); }
 
 std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
 
-const char* kColliding = R"(name: collide
-duration_s: 400
-avoidance: {action_range_m: 400}
-own_ship: {x_m: 0, y_m: 0, course_deg: 0, speed_mps: 6}
-targets:
-  - {name: TS1, x_m: 4000, y_m: 0, course_deg: 180, speed_mps: 6}
-)";
 
 }  // namespace
 
@@ -66,7 +59,7 @@ TEST_CASE("simulate writes into -o and the seed option changes the run", "[cli]"
 
 TEST_CASE("the check option exits 1 when a distance falls below R, 0 when none does", "[cli][check]") {
   const fs::path dir = fresh_dir("check");
-  std::ofstream(dir / "collide.yaml") << kColliding;
+  std::ofstream(dir / "collide.yaml") << kCollidingScenario;
   const Run bad = run_vochart("simulate collide.yaml --check -o out", dir);
   CHECK(bad.exit_code == 1);
   CHECK_THAT(bad.err, Contains("check failed") && Contains("TS1"));

@@ -10,18 +10,6 @@ using namespace vochart::test;
 using Catch::Matchers::Contains;
 namespace fs = std::filesystem;
 
-namespace {
-
-const char* kColliding = R"(name: collide
-duration_s: 300
-avoidance: {action_range_m: 400}
-own_ship: {x_m: 0, y_m: 0, course_deg: 0, speed_mps: 6}
-targets:
-  - {name: TS1, x_m: 3000, y_m: 0, course_deg: 180, speed_mps: 6}
-)";
-
-}  // namespace
-
 TEST_CASE("report writes one self-contained page with every figure and data file", "[cli][report]") {
   const fs::path dir = fresh_dir("report");
   const Run r = run_vochart("report " + scenario_path("tian2015-scenario1.yaml") + " -o out", dir);
@@ -45,7 +33,7 @@ TEST_CASE("report writes one self-contained page with every figure and data file
 TEST_CASE("batch writes index.html, summary.json and junit.xml and checks outcomes", "[cli][batch]") {
   const fs::path dir = fresh_dir("batch");
   fs::create_directories(dir / "in");
-  std::ofstream(dir / "in/collide.yaml") << kColliding;
+  std::ofstream(dir / "in/collide.yaml") << kCollidingScenario;
   fs::copy_file(scenario_path("tian2015-scenario2.yaml"), dir / "in/paper2.yaml");
   const Run r = run_vochart("batch in -o out --jobs 2 --check", dir);
   CHECK(r.exit_code == 1);  // the colliding scenario fails the check
@@ -66,7 +54,7 @@ TEST_CASE("batch writes index.html, summary.json and junit.xml and checks outcom
 TEST_CASE("a scenario name that climbs out of the folder stays inside the output folder",
           "[cli][report][safety]") {
   const fs::path dir = fresh_dir("climb");
-  std::string text = kColliding;
+  std::string text = kCollidingScenario;
   text.replace(text.find("name: collide"), 13, "name: \"../../x\"");
   fs::create_directories(dir / "a/b");
   std::ofstream(dir / "a/b/climb.yaml") << text;

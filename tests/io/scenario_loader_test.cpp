@@ -176,6 +176,10 @@ TEST_CASE("unknown presets, policies and kinds list what is known", "[io][loader
   CHECK_THAT(error_of(valid_with("kind: static", "kind: buoy")).what(), Contains("'static'"));
   CHECK_THAT(error_of(valid_with("seed: 3", "seed: 3\navoidance: {margin_deg: 0}")).what(),
              Contains("greater than 0"));
+  CHECK_THAT(error_of(valid_with("seed: 3", "seed: 3\navoidance: {reference_course: north}")).what(),
+             Contains("'set'") && Contains("'current'") && Contains("north"));
+  CHECK(io::load_scenario_text(valid_with("seed: 3", "seed: 3\navoidance: {reference_course: current}"), "ok.yaml")
+            .avoidance.reference == AvoidanceSettings::Reference::Current);
 }
 
 TEST_CASE("a file that cannot be read is an input error naming it", "[io][loader][errors]") {

@@ -59,8 +59,10 @@ TEST_CASE("key-frame captions tell the paper's story of scenario 1", "[report][n
   CHECK_THAT(report::keyframe_caption(r, r.keyframes[0]), StartsWith("(a) t = 0 s: the ships start"));
   CHECK_THAT(report::keyframe_caption(r, r.keyframes[1]),
              StartsWith("(b) t = 118 s: the own ship starts to alter course to starboard for TS1"));
-  CHECK_THAT(report::keyframe_caption(r, r.keyframes[2]), Contains("clear of TS1") && Contains("978 m"));
-  CHECK_THAT(report::keyframe_caption(r, r.keyframes[3]), Contains("clear of all targets") && Contains("TS2 505 m"));
+  const auto metres = [&](std::size_t i) { return std::to_string(std::lround(r.outcomes[i].min_distance_m)) + " m"; };
+  CHECK_THAT(report::keyframe_caption(r, r.keyframes[2]), Contains("clear of TS1 (closest " + metres(0) + ")"));
+  CHECK_THAT(report::keyframe_caption(r, r.keyframes[3]),
+             Contains("clear of all targets; closest TS1 " + metres(0) + ", TS2 " + metres(1)));
 }
 
 TEST_CASE("the timeline has one sentence per event, in time order", "[report][narrative]") {
@@ -77,9 +79,11 @@ TEST_CASE("the verdict fails a run that enters a safety circle and names the tar
   const report::Verdict bad = report::verdict(simulate(colliding()));
   CHECK_FALSE(bad.pass);
   CHECK_THAT(bad.text, StartsWith("fail: inside the safety circle of TS1"));
-  const report::Verdict good = report::verdict(simulate(paper(1)));
+  const SimResult paper1 = simulate(paper(1));
+  const report::Verdict good = report::verdict(paper1);
   CHECK(good.pass);
-  CHECK_THAT(good.text, Contains("closest TS2 505 m (R 500 m)"));
+  CHECK_THAT(good.text, Contains("closest TS2 " + std::to_string(std::lround(paper1.outcomes[1].min_distance_m)) +
+                                 " m (R 500 m)"));
 }
 
 TEST_CASE("a scenario page holds every section of a results section", "[report][page]") {

@@ -86,10 +86,12 @@ TEST_CASE("zero own speed and a target at the own position do not crash", "[sim]
 }
 
 TEST_CASE("chattering at a cone edge is debounced into a few episodes", "[sim][events]") {
-  // A TCPA horizon makes the paper's policy chatter between acting and free (MODEL.md §4).
+  // A TCPA horizon makes the paper's policy, read literally (ψd nearest the heading), chatter
+  // between acting and free (MODEL.md §4).
   Scenario s = io::load_scenario_file(std::string(VOCHART_SOURCE_DIR) + "/scenarios/tian2015-scenario1.yaml");
   s.avoidance.action_range_m.reset();
   s.avoidance.tcpa_horizon_s = 250.0;
+  s.avoidance.reference = AvoidanceSettings::Reference::Current;
   const SimResult r = simulate(s);
   std::size_t toggles = 0;
   for (std::size_t k = 1; k < r.instants.size(); ++k) {
@@ -122,4 +124,26 @@ TEST_CASE("the recorded instants cover the run at the control period", "[sim]") 
   CHECK(r.instant_at(5.04) == 50);
   CHECK(r.instant_at(-3.0) == 0);
   CHECK(r.instant_at(1e9) == 123);
+}
+
+TEST_CASE("a free own ship holds the course it was last set to", "[sim][reference]") {
+  // After the manoeuvres of scenario 1 the own ship sails on: with the set course as the
+  // reference its heading stays put; with the heading itself as the reference (the paper read
+  // literally) the autopilot sees no error and a residual rudder turns the ship for ever.
+  Scenario s = io::load_scenario_file(std::string(VOCHART_SOURCE_DIR) + "/scenarios/tian2015-scenario1.yaml");
+  const SimResult held = simulate(s);
+  const double at_500 = held.instants[held.instant_at(500.0)].own.course_deg;
+  const double at_900 = held.instants.back().own.course_deg;
+  CHECK(std::abs(wrap_180(at_900 - at_500)) < 0.05);
+  for (const Instant& in : held.instants) {
+    if (&in != &held.instants.front()) REQUIRE(in.decision.reference_course_deg == (&in - 1)->decision.demanded_course_deg);
+  }
+
+  s.avoidance.reference = AvoidanceSettings::Reference::Current;
+  const SimResult literal = simulate(s);
+  for (const Instant& in : literal.instants) REQUIRE(in.decision.reference_course_deg == in.decision.course_deg);
+  const double drift = wrap_180(literal.instants.back().own.course_deg -
+                                literal.instants[literal.instant_at(500.0)].own.course_deg);
+  INFO("drift " << drift);
+  CHECK(std::abs(drift) > 1.0);
 }

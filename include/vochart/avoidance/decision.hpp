@@ -17,13 +17,19 @@ struct AvoidanceSettings {
   std::optional<double> action_range_m;     ///< targets farther away are ignored (off = paper)
   std::optional<double> tcpa_horizon_s;     ///< truncated VO: conflict only if TCPA ≤ horizon
   double action_tolerance_deg = 0.1;        ///< |ψd − ψ| above this counts as acting
+  /// The course ψd is chosen nearest to. SetCourse (ours, default): the course the autopilot was
+  /// last set to, so a ship that is free holds its course. Current (the paper read literally):
+  /// the present heading ψ; then a free ship has ψd = ψ, the autopilot sees no error and any
+  /// residual rudder turns it slowly for ever.
+  enum class Reference { SetCourse, Current } reference = Reference::SetCourse;
 };
 
 /// The own ship at a control instant, as the policy sees it.
 struct OwnView {
   Eigen::Vector2d position_m;
-  double course_deg = 0.0;
+  double course_deg = 0.0;            ///< ψ, the heading sailed now
   double speed_mps = 0.0;
+  double reference_course_deg = 0.0;  ///< what ψd is chosen nearest to (see Reference)
 };
 
 /// A target at a control instant, as the policy sees it.
@@ -46,7 +52,8 @@ struct TargetAssessment {
 };
 
 struct Decision {
-  double course_deg = 0.0;            ///< ψ, the reference course
+  double course_deg = 0.0;            ///< ψ, the heading sailed now
+  double reference_course_deg = 0.0;  ///< ψd is the admissible course nearest this one
   double demanded_course_deg = 0.0;   ///< ψd
   CourseSet forbidden;                ///< ψc, the union over considered targets, no margin
   CourseSet admissible;               ///< ψa, closure of the complement of ψc widened by the margin

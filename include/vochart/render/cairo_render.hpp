@@ -42,6 +42,9 @@ struct Raster {
 int pixels_for(double length_mm, double dpi);
 
 Raster rasterize(const chart::DisplayList& list, const chart::Palette& palette, double dpi);
+/// The same into `out`, reusing its buffer (a replay renders hundreds of frames of one size, and
+/// fresh multi-megabyte buffers cost more in page faults than the drawing).
+void rasterize_into(const chart::DisplayList& list, const chart::Palette& palette, double dpi, Raster& out);
 std::string encode_png(const Raster& raster, PngCompression compression = PngCompression::Fast);
 
 std::string render_png(const chart::DisplayList& list, const chart::Palette& palette, double dpi,

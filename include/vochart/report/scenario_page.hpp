@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "vochart/report/player.hpp"
 #include "vochart/report/templates.hpp"
 #include "vochart/sim/result.hpp"
 
@@ -29,6 +30,7 @@ struct ScenarioPage {
   std::optional<Figure> composite;
   std::vector<Figure> plots;
   std::optional<Figure> spacetime;
+  std::optional<Player> replay;   ///< the replay player section (issue 6)
   std::vector<Link> files;
 };
 

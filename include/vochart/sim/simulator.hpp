@@ -22,6 +22,7 @@ struct SimState {
   explicit SimState(const World& world);
   int control_index = 0;
   OwnShipState own;
+  double set_course_deg = 0.0;  ///< the autopilot's last demanded course ψd
   IncrementalPid autopilot;
   std::vector<TargetMotion> targets;
   std::vector<double> min_distance_m;     ///< running minimum per target

@@ -1,0 +1,48 @@
+#include "cli/replay_player.hpp"
+
+#include <fmt/format.h>
+
+#include "cli/parallel.hpp"
+#include "cli/progress.hpp"
+#include "vochart/anim/schedule.hpp"
+#include "vochart/io/result_writer.hpp"
+#include "vochart/report/scenario_page.hpp"
+
+namespace vochart::cli {
+
+report::Player build_player(const SimResult& result, const PlayerSettings& settings,
+                            const std::filesystem::path& folder, std::size_t threads, bool progress) {
+  const std::vector<anim::ReplayFrame> schedule = anim::frame_schedule(result, settings.every_s);
+  const chart::Palette& palette = chart::palette(settings.palette);
+  report::Player player;
+  player.fps = settings.fps;
+  player.every_s = settings.every_s;
+  player.width_px = settings.size.width_px;
+  player.height_px = settings.size.height_px;
+  player.linked_frames = settings.frames_beside;
+  player.frames.resize(schedule.size());
+  if (settings.frames_beside) std::filesystem::create_directories(folder / "frames");
+  Progress bar(schedule.size(), true);
+  run_parallel(schedule.size(), threads, [&](std::size_t i) {
+    const anim::ReplayFrame& f = schedule[i];
+    // Max compression: the page holds every frame, and the flat chart colours filter well.
+    thread_local render::Raster raster;  // reused: see render::rasterize_into
+    anim::render_frame_into(anim::build_replay_frame(result, f), palette, settings.size, raster);
+    const std::string png = render::encode_png(raster, render::PngCompression::Max);
+    report::PlayerFrame& out = player.frames[i];
+    out.t_s = f.t_s;
+    out.keyframe_label = f.keyframe_label;
+    if (settings.frames_beside) {
+      const std::string name = fmt::format("frames/{:04d}.png", i);
+      io::write_file_atomic(folder / name, png);
+      out.src = name;
+    } else {
+      out.src = report::data_uri("image/png", png);
+    }
+    if (progress) bar.done(fmt::format("player frame t = {:.0f} s", f.t_s));
+  });
+  if (progress) bar.finish();
+  return player;
+}
+
+}  // namespace vochart::cli

@@ -1,0 +1,89 @@
+#include "vochart/report/player.hpp"
+
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+
+#include "report/mustache.hpp"
+#include "vochart/core/check.hpp"
+#include "vochart/report/narrative.hpp"
+
+namespace vochart::report {
+
+namespace {
+
+// JSON inside <script>: "</" would end the element early, so it is written "<\/".
+std::string script_safe_json(const nlohmann::json& j) {
+  const std::string text = j.dump();
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    out += text[i];
+    if (text[i] == '<' && i + 1 < text.size() && text[i + 1] == '/') out += '\\';
+  }
+  return out;
+}
+
+std::string frame_label(const PlayerFrame& f) {
+  const std::string t = fmt::format("t = {:.1f} s", f.t_s);
+  return f.keyframe_label == '\0' ? t : fmt::format("({}) {}", f.keyframe_label, t);
+}
+
+}  // namespace
+
+std::string player_image_sources(const Player& player) { return player.linked_frames ? "'self' file:" : ""; }
+
+std::string render_player(const Player& player, const SimResult& result, const Templates& templates) {
+  VOCHART_CHECK(!player.frames.empty(), "a replay player needs at least one frame");
+  nlohmann::json frames = nlohmann::json::array();
+  Data keys{Data::type::list};
+  for (std::size_t i = 0; i < player.frames.size(); ++i) {
+    const PlayerFrame& f = player.frames[i];
+    nlohmann::json j{{"t", f.t_s}, {"src", f.src}};
+    if (f.keyframe_label != '\0') {
+      j["key"] = std::string(1, f.keyframe_label);
+      Data k;
+      k.set("index", std::to_string(i));
+      k.set("label", std::string(1, f.keyframe_label));
+      k.set("t_s", fmt::format("{:.1f}", f.t_s));
+      keys.push_back(k);
+    }
+    frames.push_back(std::move(j));
+  }
+  nlohmann::json events = nlohmann::json::array();
+  for (const TimelineEntry& e : timeline(result)) events.push_back({{"t", e.t_s}, {"kind", e.kind}, {"text", e.text}});
+  const nlohmann::json json{{"fps", player.fps}, {"frames", std::move(frames)}, {"events", std::move(events)}};
+
+  Data data;
+  data.set("count", std::to_string(player.frames.size()));
+  data.set("last_index", std::to_string(player.frames.size() - 1));
+  data.set("fps", std::to_string(player.fps));
+  data.set("every_s", fmt::format("{:g}", player.every_s));
+  data.set("speed", fmt::format("{:g}", player.every_s * player.fps));
+  data.set("width_px", std::to_string(player.width_px));
+  data.set("height_px", std::to_string(player.height_px));
+  data.set("first_src", player.frames.front().src);
+  data.set("first_time", fmt::format("{:.1f}", player.frames.front().t_s));
+  data.set("first_label", frame_label(player.frames.front()));
+  data.set("keys", keys);
+  data.set("json", script_safe_json(json));
+  return render_template(templates.player, data, "player.html.mustache");
+}
+
+std::string render_replay_page(const Player& player, const SimResult& result, const Templates& templates,
+                               const std::string& origin, const std::string& tool_version) {
+  const Verdict v = verdict(result);
+  Data data;
+  data.set("style", templates.style);
+  data.set("tool_version", tool_version);
+  data.set("title", result.scenario.title.empty() ? result.scenario.name : result.scenario.title);
+  data.set("verdict", v.text);
+  data.set("verdict_class", v.pass ? "pass" : "fail");
+  data.set("origin", origin);
+  data.set("seed", std::to_string(result.scenario.seed));
+  data.set("img_src_extra", player_image_sources(player));
+  data.set("player", render_player(player, result, templates));
+  return render_template(templates.replay_page, data, "replay.html.mustache");
+}
+
+}  // namespace vochart::report

@@ -1,0 +1,204 @@
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <thread>
+
+#include "anim/replay_runs.hpp"
+#include "vochart/anim/apng_writer.hpp"
+#include "vochart/anim/ffmpeg_writer.hpp"
+#include "vochart/anim/ordered_pipeline.hpp"
+#include "vochart/anim/schedule.hpp"
+#include "vochart/chart/palette.hpp"
+#include "vochart/core/errors.hpp"
+#include "vochart/render/png_chunks.hpp"
+
+using namespace vochart;
+using namespace vochart::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<render::Raster> some_frames(std::size_t n, anim::FrameSize size) {
+  const SimResult& r = paper_run(2);
+  const auto frames = anim::frame_schedule(r, 60.0);
+  std::vector<render::Raster> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    out.push_back(anim::render_frame(anim::build_replay_frame(r, frames[i]), chart::palette("day"), size));
+  }
+  return out;
+}
+
+std::string run_output(const std::string& cmd) {
+  std::string out;
+  FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p != nullptr);
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, p)) > 0;) out.append(buffer, n);
+  pclose(p);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("every frame of the animated PNG decodes to its raster", "[anim][apng]") {
+  const anim::FrameSize size{160, 120};
+  const auto rasters = some_frames(4, size);
+  anim::ApngWriter writer(size, 8, 0);
+  for (const auto& r : rasters) writer.add_frame(render::png_image_data(r));
+  const auto chunks = png_chunks(writer.bytes());
+
+  REQUIRE(chunks.size() == 1 + 1 + 2 * rasters.size() + 1);
+  CHECK(chunks.front().type == "IHDR");
+  REQUIRE(chunks[1].type == "acTL");
+  CHECK(be32(chunks[1].data, 0) == rasters.size());
+  CHECK(be32(chunks[1].data, 4) == 0);
+  CHECK(chunks.back().type == "IEND");
+  std::uint32_t expected_sequence = 0;
+  std::size_t frame = 0;
+  const std::size_t row_bytes = 160 * 3;
+  for (std::size_t i = 2; i + 1 < chunks.size(); i += 2) {
+    const Chunk& fctl = chunks[i];
+    const Chunk& data = chunks[i + 1];
+    REQUIRE(fctl.type == "fcTL");
+    CHECK(be32(fctl.data, 0) == expected_sequence++);
+    CHECK(be32(fctl.data, 4) == 160);
+    CHECK(be32(fctl.data, 8) == 120);
+    CHECK(static_cast<unsigned char>(fctl.data[21]) == 1);  // delay 1/8 s
+    CHECK(static_cast<unsigned char>(fctl.data[23]) == 8);
+    std::string zlib;
+    if (frame == 0) {
+      REQUIRE(data.type == "IDAT");
+      zlib = data.data;
+    } else {
+      REQUIRE(data.type == "fdAT");
+      CHECK(be32(data.data, 0) == expected_sequence++);
+      zlib = data.data.substr(4);
+    }
+    const std::string rows = inflate(zlib, (row_bytes + 1) * 120);
+    bool same = true;
+    for (std::size_t y = 0; y < 120; ++y) {
+      same = same && rows[y * (row_bytes + 1)] == 0 &&
+             std::equal(rows.begin() + static_cast<long>(y * (row_bytes + 1) + 1),
+                        rows.begin() + static_cast<long>((y + 1) * (row_bytes + 1)),
+                        rasters[frame].rgb.begin() + static_cast<long>(y * row_bytes),
+                        [](char a, std::uint8_t b) { return static_cast<std::uint8_t>(a) == b; });
+    }
+    CHECK(same);
+    ++frame;
+  }
+  CHECK(frame == rasters.size());
+}
+
+TEST_CASE("an animated PNG needs a frame", "[anim][apng]") {
+  anim::ApngWriter writer({64, 64}, 10);
+  CHECK_THROWS(writer.bytes());
+}
+
+TEST_CASE("the ordered pipeline hands every item over in order while producing in parallel", "[anim][pipeline]") {
+  std::vector<std::size_t> seen;
+  std::atomic<int> busy{0}, most_busy{0};
+  anim::run_ordered<std::size_t>(
+      200, 4,
+      [&](std::size_t i, std::size_t& out) {
+        const int now = ++busy;
+        int m = most_busy.load();
+        while (now > m && !most_busy.compare_exchange_weak(m, now)) {}
+        std::this_thread::sleep_for(std::chrono::microseconds((i * 7919) % 300));
+        --busy;
+        out = i * i;
+      },
+      [&](std::size_t i, std::size_t& v) {
+        CHECK(v == i * i);
+        seen.push_back(i);
+      });
+  REQUIRE(seen.size() == 200);
+  for (std::size_t i = 0; i < seen.size(); ++i) CHECK(seen[i] == i);
+  CHECK(most_busy.load() > 1);
+}
+
+TEST_CASE("the ordered pipeline stops and rethrows the first failure", "[anim][pipeline]") {
+  std::size_t consumed = 0;
+  CHECK_THROWS_WITH(anim::run_ordered<int>(
+                        100, 2,
+                        [](std::size_t i, int& out) {
+                          if (i == 30) throw std::runtime_error("frame 30 failed");
+                          out = static_cast<int>(i);
+                        },
+                        [&](std::size_t, int&) { ++consumed; }),
+                    "frame 30 failed");
+  CHECK(consumed <= 30);
+}
+
+TEST_CASE("an MP4 of a replay is H.264 with the frames, size and duration asked for", "[anim][mp4]") {
+  if (!anim::ffmpeg_available()) {
+    WARN("ffmpeg is not installed (scripts/setup.sh installs it): MP4 checks skipped");
+    return;
+  }
+  const fs::path dir = fs::temp_directory_path() / "vochart-test-anim-mp4";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const anim::FrameSize size{320, 240};
+  const auto rasters = some_frames(12, size);
+  {
+    anim::FfmpegWriter video(dir / "replay.mp4", size, 6);
+    for (int loop = 0; loop < 2; ++loop) {
+      for (const auto& r : rasters) video.write(r);
+    }
+    CHECK_FALSE(fs::exists(dir / "replay.mp4"));  // written beside, renamed at the end
+    video.finish();
+  }
+  REQUIRE(fs::exists(dir / "replay.mp4"));
+  const std::string probe = run_output("ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+                                       "stream=codec_name,width,height,nb_read_frames,pix_fmt:format=duration -of json '" +
+                                       (dir / "replay.mp4").string() + "'");
+  INFO(probe);
+  const auto j = nlohmann::json::parse(probe);
+  const auto& stream = j["streams"][0];
+  CHECK(stream["codec_name"] == "h264");
+  CHECK(stream["width"] == 320);
+  CHECK(stream["height"] == 240);
+  CHECK(stream["pix_fmt"] == "yuv420p");
+  CHECK(stream["nb_read_frames"] == "24");
+  CHECK(std::stod(j["format"]["duration"].get<std::string>()) == Approx(4.0).margin(0.05));
+  CHECK(fs::directory_iterator(dir) != fs::directory_iterator());
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++files;
+  CHECK(files == 1);  // no partial file or log left behind
+  fs::remove_all(dir);
+}
+
+TEST_CASE("an abandoned MP4 leaves no file behind", "[anim][mp4]") {
+  if (!anim::ffmpeg_available()) {
+    WARN("ffmpeg is not installed: skipped");
+    return;
+  }
+  const fs::path dir = fs::temp_directory_path() / "vochart-test-anim-abandoned";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  {
+    anim::FfmpegWriter video(dir / "replay.mp4", {320, 240}, 10);
+    video.write(some_frames(1, {320, 240}).front());
+  }
+  CHECK(fs::directory_iterator(dir) == fs::directory_iterator());
+  fs::remove_all(dir);
+}
+
+TEST_CASE("MP4 without ffmpeg on PATH is an input error that names the fallbacks", "[anim][mp4]") {
+  const std::string saved = std::getenv("PATH") ? std::getenv("PATH") : "";
+  setenv("PATH", "/nonexistent", 1);
+  CHECK_FALSE(anim::ffmpeg_available());
+  try {
+    anim::FfmpegWriter video(fs::temp_directory_path() / "never.mp4", {320, 240}, 10);
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()).find("apt-get install ffmpeg") != std::string::npos);
+    CHECK(std::string(e.what()).find("apng") != std::string::npos);
+  }
+  setenv("PATH", saved.c_str(), 1);
+}
