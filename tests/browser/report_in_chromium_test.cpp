@@ -5,7 +5,6 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <regex>
 
 #include "cli/cli_run.hpp"
 #include "vochart/anim/schedule.hpp"
@@ -64,10 +63,9 @@ TEST_CASE("a report opens offline in headless Chromium without errors or request
   INFO(v.log);
   CHECK(v.log.find(":CONSOLE") == std::string::npos);
   CHECK(v.page_requests.empty());
-  std::smatch m;
-  REQUIRE(std::regex_search(v.dom, m, std::regex("data-images=\"(\\d+)/(\\d+)\"")));
-  CHECK(m[1] == m[2]);
-  CHECK(std::stoi(m[2]) >= 10);  // four key frames, the composite, five plots (and the 3D view)
+  const auto [decoded, total] = images_decoded(v.dom);
+  CHECK(decoded == total);
+  CHECK(total >= 10);  // four key frames, the composite, five plots (and the 3D view)
 
   const fs::path artifacts = fs::path(VOCHART_BUILD_DIR) / "artifacts";
   fs::create_directories(artifacts);
@@ -117,9 +115,9 @@ TEST_CASE("the report's replay player steps to a frame and shows its time", "[br
     CHECK(v.dom.find("data-frame=\"" + std::to_string(index) + "\"") != std::string::npos);
     CHECK(v.dom.find("data-frames=\"" + std::to_string(frames.size()) + "\"") != std::string::npos);
     CHECK(v.dom.find("<span id=\"player-time\">" + text + "</span>") != std::string::npos);
-    std::smatch m;
-    REQUIRE(std::regex_search(v.dom, m, std::regex("data-images=\"(\\d+)/(\\d+)\"")));
-    CHECK(m[1] == m[2]);
+    const auto [decoded, total] = images_decoded(v.dom);
+    CHECK(decoded > 0);
+    CHECK(decoded == total);
   }
   fs::remove_all(dir);
 }

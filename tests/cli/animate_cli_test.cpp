@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <regex>
 
 #include "cli/cli_run.hpp"
 
@@ -43,9 +42,9 @@ TEST_CASE("animate writes a video, an animated PNG and a player with one frame p
                             dir);
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  std::smatch m;
-  REQUIRE(std::regex_search(r.out, m, std::regex("(\\d+) frames \\(30 s apart, 5 fps, 150x\\)")));
-  const std::size_t frames = std::stoul(m[1]);
+  const long counted = number_before(r.out, " frames (30 s apart, 5 fps, 150x)");
+  REQUIRE(counted > 0);
+  const auto frames = static_cast<std::size_t>(counted);
   // Scenario 1 runs 900 s: 31 grid frames from 0 to 900 s, plus key frames off the 30 s grid (at most 4).
   CHECK(frames >= 31);
   CHECK(frames <= 35);
