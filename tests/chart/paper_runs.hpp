@@ -26,4 +26,8 @@ std::vector<const T*> shapes_of(const chart::DisplayList& list, const std::strin
   return out;
 }
 
+/// The pointers point into the list: a temporary list would leave them dangling.
+template <typename T>
+std::vector<const T*> shapes_of(chart::DisplayList&& list, const std::string& role_prefix) = delete;
+
 }  // namespace vochart::testing

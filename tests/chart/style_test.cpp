@@ -42,7 +42,8 @@ TEST_CASE("text on display presets has capitals of at least 3.5 mm, print preset
 TEST_CASE("symbols keep their size in millimetres and only the figure preset scales them", "[chart][style]") {
   const SimResult& run = testing::paper_run(1);
   const ChartStyle style;
-  const auto own = testing::shapes_of<Symbol>(build_keyframe(run, run.keyframes.at(1)), "own-ship");
+  const DisplayList frame = build_keyframe(run, run.keyframes.at(1));
+  const auto own = testing::shapes_of<Symbol>(frame, "own-ship");
   REQUIRE(own.size() == 1);
   CHECK(own[0]->size_mm == style.own_ship_mm);
   for (const char* name : {"single", "double", "slide"}) {
