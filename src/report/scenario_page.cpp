@@ -49,7 +49,12 @@ Data parameters(const Scenario& s) {
   list.push_back(parameter("rudder limit", fixed(d.rudder_limit_deg, 1), "°", "|δ| and |δd| bound"));
   list.push_back(parameter("KP / KI / KD", fmt::format("{} / {} / {}", g.kp, g.ki, g.kd), "°/°",
                            "incremental PID autopilot (paper eq. 2)"));
-  list.push_back(parameter("policy", "nearest-current", "", "admissible course nearest the current one (paper)"));
+  list.push_back(parameter("policy", "nearest-current", "", "keep speed, steer the admissible course nearest the reference (paper)"));
+  list.push_back(parameter("reference course",
+                           a.reference == AvoidanceSettings::Reference::SetCourse ? "set" : "current", "",
+                           a.reference == AvoidanceSettings::Reference::SetCourse
+                               ? "the autopilot's set course (ours: a free ship holds its course)"
+                               : "the heading ψ (the paper read literally)"));
   list.push_back(parameter("margin", fixed(a.margin_deg, 2), "°", "kept from every forbidden arc"));
   list.push_back(parameter("action range", a.action_range_m ? fixed(*a.action_range_m, 0) : "off", "m",
                            "targets farther away are ignored"));

@@ -95,6 +95,7 @@ TEST_CASE("a scenario page holds every section of a results section", "[report][
     CHECK_THAT(html, Contains(id));
   }
   CHECK_THAT(html, Contains("4548.59") && Contains("225.03"));  // Table II values
+  CHECK_THAT(html, Contains("the autopilot&apos;s set course"));  // the reference course row
   CHECK_THAT(html, Contains("(b) t = 118 s: the own ship starts to alter course to starboard for TS1"));
   CHECK_THAT(html, Contains("Content-Security-Policy") && Contains("default-src 'none'"));
   CHECK(count_of(html, "http://") + count_of(html, "https://") == 0);  // nothing to fetch
