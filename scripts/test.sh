@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
-# Sets up, builds and runs every test: `scripts/test.sh [preset]`, preset dev (default),
-# no-osmesa or asan-ubsan. Installs the Debian packages first (scripts/setup.sh; quick when present).
+# Sets up, builds and runs every test: `scripts/test.sh [preset [ctest regex]]`, preset dev
+# (default), no-osmesa or asan-ubsan; the regex, if given, runs only the tests whose names match
+# it (e.g. '^(render3d|cli): '). Installs the Debian packages first (scripts/setup.sh; quick
+# when present).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 preset="${1:-dev}"
+only="${2:-}"
 bash scripts/setup.sh
 cmake --preset "$preset" >/dev/null
 cmake --build --preset "$preset"
@@ -12,4 +15,4 @@ cmake --build --preset "$preset"
 TMPDIR="$(mktemp -d "${TMPDIR:-/tmp}/vochart-test.XXXXXX")"
 export TMPDIR
 trap 'rm -rf "$TMPDIR"' EXIT
-ctest --preset "$preset" -j "$(nproc)"
+ctest --preset "$preset" -j "$(nproc)" ${only:+-R "$only"}
