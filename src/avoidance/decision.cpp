@@ -121,20 +121,20 @@ Decision decide(const AvoidanceSettings& settings, const OwnView& own,
   if (settings.tcpa_horizon_s) options.time_horizon_s = *settings.tcpa_horizon_s;
   const Eigen::Vector2d own_velocity = velocity_vector(own.speed_mps, own.course_deg);
 
-  std::vector<CourseArc> forbidden_arcs;
+  ArcList forbidden_arcs;
+  decision.targets.reserve(targets.size());
   for (const TargetView& target : targets) {
     TargetAssessment a =
         decision_detail::assess(target, own, own_velocity, target.radius_m, options);
     a.considered = !settings.action_range_m || a.range_m <= *settings.action_range_m;
     if (a.considered) {
-      forbidden_arcs.insert(forbidden_arcs.end(), a.colliding.arcs().begin(),
-                            a.colliding.arcs().end());
+      forbidden_arcs.append(a.colliding.arcs());
     }
     decision.targets.push_back(std::move(a));
   }
 
   // One normalisation for all targets: uniting pairwise would cost O(n²) for n targets.
-  decision.forbidden = CourseSet::from_arcs(std::move(forbidden_arcs));
+  decision.forbidden = CourseSet::from_arcs(forbidden_arcs);
   const CourseSet blocked = decision.forbidden.expanded(settings.margin_deg);
   decision.admissible = blocked.complement();
   const std::optional<double> nearest = nearest_outside(blocked, decision.reference_course_deg);

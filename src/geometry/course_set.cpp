@@ -23,18 +23,18 @@ CourseSet CourseSet::arc(double from_deg, double to_deg) {
   return normalised({{from, wrap_360(to_deg - from)}});
 }
 
-CourseSet CourseSet::from_arcs(std::vector<CourseArc> arcs) {
+CourseSet CourseSet::from_arcs(std::span<const CourseArc> arcs) {
   for (const CourseArc& a : arcs) {
     VOCHART_CHECK(
         std::isfinite(a.from_deg) && a.width_deg >= 0.0,
         "arc from " + std::to_string(a.from_deg) + " width " + std::to_string(a.width_deg));
   }
-  return normalised(std::move(arcs));
+  return normalised(ArcList(arcs));
 }
 
-CourseSet CourseSet::normalised(std::vector<CourseArc> arcs) {
-  // In place, no allocation: wrap the starts, sort, merge along the circle, then let the last
-  // arc, which may run past 360, swallow the first ones it reaches.
+CourseSet CourseSet::normalised(ArcList arcs) {
+  // In place, no allocation beyond ArcList's: wrap the starts, sort, merge along the circle, then
+  // let the last arc, which may run past 360, swallow the first ones it reaches.
   for (CourseArc& a : arcs) {
     if (a.width_deg >= 360.0) return full();
     a.from_deg = wrap_360(a.from_deg);
@@ -51,7 +51,7 @@ CourseSet CourseSet::normalised(std::vector<CourseArc> arcs) {
       arcs[++n] = arcs[i];
     }
   }
-  arcs.resize(n + 1);
+  arcs.truncate(n + 1);
   std::size_t first = 0;
   CourseArc& last = arcs.back();
   while (first + 1 < arcs.size() &&
@@ -62,7 +62,7 @@ CourseSet CourseSet::normalised(std::vector<CourseArc> arcs) {
     ++first;
   }
   if (last.width_deg >= 360.0) return full();
-  arcs.erase(arcs.begin(), arcs.begin() + static_cast<std::ptrdiff_t>(first));
+  arcs.drop_front(first);
   return CourseSet(std::move(arcs));
 }
 
@@ -87,15 +87,15 @@ double CourseSet::measure_deg() const {
 }
 
 CourseSet CourseSet::united(const CourseSet& other) const {
-  std::vector<CourseArc> all = arcs_;
-  all.insert(all.end(), other.arcs_.begin(), other.arcs_.end());
+  ArcList all = arcs_;
+  all.append(other.arcs_);
   return normalised(std::move(all));
 }
 
 CourseSet CourseSet::complement() const {
   if (arcs_.empty()) return full();
   if (is_full()) return CourseSet();
-  std::vector<CourseArc> gaps;
+  ArcList gaps;
   for (std::size_t i = 0; i < arcs_.size(); ++i) {
     const CourseArc& a = arcs_[i];
     const CourseArc& next = arcs_[(i + 1) % arcs_.size()];
@@ -110,7 +110,7 @@ CourseSet CourseSet::complement() const {
 CourseSet CourseSet::expanded(double margin_deg) const {
   VOCHART_CHECK(margin_deg >= 0.0, "margin " + std::to_string(margin_deg));
   if (margin_deg == 0.0 || is_full()) return *this;
-  std::vector<CourseArc> wide;
+  ArcList wide;
   for (const CourseArc& a : arcs_) {
     wide.push_back(
         {wrap_360(a.from_deg - margin_deg), std::min(360.0, a.width_deg + 2 * margin_deg)});

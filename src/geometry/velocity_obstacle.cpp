@@ -140,7 +140,7 @@ CollidingCourses colliding_courses(const Obstacle& obstacle, double own_speed_mp
     if (collides_at({own_speed_mps, 0.0})) result.courses = CourseSet::full();
     return result;
   }
-  std::vector<CourseArc> arcs;
+  ArcList arcs;
   for (std::size_t i = 0; i < n; ++i) {
     const Cut& from = cuts.cut[i];
     const Cut& to = cuts.cut[(i + 1) % n];
@@ -152,7 +152,7 @@ CollidingCourses colliding_courses(const Obstacle& obstacle, double own_speed_mp
   if (n == 1 && !arcs.empty()) {
     arcs = {{0.0, 360.0}};  // a tangent touch: everything but one course, closed up
   }
-  result.courses = CourseSet::from_arcs(std::move(arcs));
+  result.courses = CourseSet::from_arcs(arcs);
   return result;
 }
 

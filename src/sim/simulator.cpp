@@ -181,6 +181,7 @@ Instant step(const World& world, SimState& state) {
 
   std::vector<TargetView>& views = state.views;
   views.clear();
+  instant.targets.reserve(state.targets.size());
   for (std::size_t i = 0; i < state.targets.size(); ++i) {
     TargetMotion& target = state.targets[i];
     target.draw_noise();

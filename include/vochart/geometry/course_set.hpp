@@ -2,22 +2,11 @@
 // Sets of courses on the circle [0, 360) as unions of closed arcs (docs/model.md §4 steps 3–5).
 
 #include <optional>
-#include <vector>
+#include <span>
+
+#include "vochart/geometry/arc_list.hpp"
 
 namespace vochart {
-
-/// A closed arc of courses: from `from_deg` clockwise through `width_deg` degrees.
-/// A width of 360 is the whole circle; a width of 0 a single course.
-struct CourseArc {
-  double from_deg = 0.0;   ///< in [0, 360)
-  double width_deg = 0.0;  ///< in [0, 360]
-
-  /// The clockwise end, in [0, 360).
-  double to_deg() const;
-  /// Whether the course lies on the arc (ends included).
-  bool contains(double course_deg) const;
-  bool operator==(const CourseArc&) const = default;
-};
 
 /// A union of closed arcs, kept normalised: disjoint, not touching, sorted by start; an arc that
 /// crosses 360 is one arc; the whole circle is the single arc {0, 360}.
@@ -28,9 +17,9 @@ class CourseSet {
   /// The closed arc from `from_deg` clockwise to `to_deg` (any real numbers; wrapped).
   /// from == to gives one course; pass width 360 via full() for the circle.
   static CourseSet arc(double from_deg, double to_deg);
-  static CourseSet from_arcs(std::vector<CourseArc> arcs);
+  static CourseSet from_arcs(std::span<const CourseArc> arcs);
 
-  const std::vector<CourseArc>& arcs() const { return arcs_; }
+  std::span<const CourseArc> arcs() const { return arcs_; }
   bool empty() const { return arcs_.empty(); }
   bool is_full() const;
   bool contains(double course_deg) const;
@@ -50,9 +39,9 @@ class CourseSet {
   bool operator==(const CourseSet&) const = default;
 
  private:
-  explicit CourseSet(std::vector<CourseArc> arcs) : arcs_(std::move(arcs)) {}
-  static CourseSet normalised(std::vector<CourseArc> arcs);
-  std::vector<CourseArc> arcs_;
+  explicit CourseSet(ArcList arcs) : arcs_(std::move(arcs)) {}
+  static CourseSet normalised(ArcList arcs);
+  ArcList arcs_;
 };
 
 /// The course nearest `reference_deg` that keeps at least `margin_deg` from every forbidden arc:
