@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 #include <random>
+#include <span>
 
 #include "vochart/core/angles.hpp"
 
@@ -10,14 +11,16 @@ using Catch::Matchers::WithinAbs;
 
 namespace {
 
-// Random unions of up to four arcs, some crossing north, some degenerate.
-CourseSet random_set(std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> course(0.0, 360.0), width(0.0, 150.0);
+// Up to eight random arcs, some crossing north, some degenerate; the narrow ones often stay
+// apart, so that sets of more arcs than ArcList keeps inline occur too.
+std::vector<CourseArc> random_arcs(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> course(0.0, 360.0), wide(0.0, 150.0), narrow(0.0, 20.0);
   std::vector<CourseArc> arcs;
-  const int n = static_cast<int>(rng() % 5);
+  const int n = static_cast<int>(rng() % 9);
+  const bool narrow_only = rng() % 2 == 0;
   arcs.reserve(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) arcs.push_back({course(rng), width(rng)});
-  return CourseSet::from_arcs(arcs);
+  for (int i = 0; i < n; ++i) arcs.push_back({course(rng), narrow_only ? narrow(rng) : wide(rng)});
+  return arcs;
 }
 
 // Angular distance from a course to an arc, 0 inside, measured directly from its ends.
@@ -26,7 +29,11 @@ double distance_to_arc(double c, const CourseArc& a) {
   return std::min(std::abs(wrap_180(c - a.from_deg)), std::abs(wrap_180(c - a.to_deg())));
 }
 
-bool sampled_in(const std::vector<CourseArc>& arcs, double c) {
+bool u_arcs_beyond_inline(const CourseSet& a, const CourseSet& b) {
+  return a.united(b).arcs().size() > ArcList::kInline;
+}
+
+bool sampled_in(std::span<const CourseArc> arcs, double c) {
   for (const CourseArc& a : arcs) {
     if (wrap_360(c - a.from_deg) <= a.width_deg) return true;
   }
@@ -82,15 +89,18 @@ TEST_CASE("the complement of an arc is the rest of the circle, sharing the ends"
 
 TEST_CASE("union, complement and widening agree with sampled membership", "[course_set][oracle]") {
   std::mt19937_64 rng(7);
+  int spilled = 0;  // trials whose union holds more arcs than are kept inline
   for (int trial = 0; trial < 2000; ++trial) {
-    std::vector<CourseArc> raw_a, raw_b;
-    const CourseSet a = random_set(rng), b = random_set(rng);
+    const std::vector<CourseArc> raw_a = random_arcs(rng), raw_b = random_arcs(rng);
+    const CourseSet a = CourseSet::from_arcs(raw_a), b = CourseSet::from_arcs(raw_b);
+    if (u_arcs_beyond_inline(a, b)) ++spilled;
     const CourseSet u = a.united(b), ca = a.complement();
     const double margin = 3.0;
     const CourseSet wide = a.expanded(margin);
     for (int k = 0; k < 720; ++k) {
       const double c = k * 0.5 + 0.123;
-      REQUIRE(u.contains(c) == (sampled_in(a.arcs(), c) || sampled_in(b.arcs(), c)));
+      REQUIRE(a.contains(c) == sampled_in(raw_a, c));
+      REQUIRE(u.contains(c) == (sampled_in(raw_a, c) || sampled_in(raw_b, c)));
       REQUIRE((ca.contains(c) || a.contains(c)));  // together they cover the circle
       if (ca.contains(c) && a.contains(c)) {       // they share boundaries only
         bool at_end = false;
@@ -111,6 +121,7 @@ TEST_CASE("union, complement and widening agree with sampled membership", "[cour
               u.arcs()[i - 1].width_deg);
     }
   }
+  CHECK(spilled > 100);
 }
 
 TEST_CASE("the nearest admissible course keeps the margin and prefers the nearer side",
@@ -139,7 +150,7 @@ TEST_CASE("the nearest admissible course matches an exhaustive candidate search"
   std::uniform_real_distribution<double> course(0.0, 360.0);
   const double margin = 1.0;
   for (int trial = 0; trial < 20000; ++trial) {
-    const CourseSet f = random_set(rng);
+    const CourseSet f = CourseSet::from_arcs(random_arcs(rng));
     const double ref = course(rng);
     auto clear = [&](double c) {
       for (const CourseArc& a : f.arcs()) {

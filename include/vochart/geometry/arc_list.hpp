@@ -44,7 +44,6 @@ class ArcList {
   CourseArc& operator[](std::size_t i) { return data()[i]; }
   const CourseArc& operator[](std::size_t i) const { return data()[i]; }
   CourseArc& back() { return data()[size_ - 1]; }
-  operator std::span<const CourseArc>() const { return {data(), size_}; }
 
   void push_back(const CourseArc& arc) {
     if (size_ < kInline) {
