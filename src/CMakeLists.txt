@@ -19,8 +19,7 @@ set(VOCHART_HAS_OSMESA ${VOCHART_HAS_OSMESA} CACHE INTERNAL "whether vochart_ren
 if(VOCHART_HAS_OSMESA)
   set(VOCHART_render3d_EXCLUDED_SOURCES unavailable_backend.cpp)
 else()
-  set(VOCHART_render3d_EXCLUDED_SOURCES osmesa_context.cpp offscreen_renderer.cpp gl_world.cpp
-                                        gl_overlay.cpp)
+  set(VOCHART_render3d_EXCLUDED_SOURCES osmesa_context.cpp offscreen_renderer.cpp gl_world.cpp)
 endif()
 
 foreach(layer IN LISTS VOCHART_LAYERS)

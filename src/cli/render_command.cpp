@@ -46,11 +46,7 @@ scene3d::SpacetimeOptions spacetime_options(const RenderCommandOptions& o) {
   st.height_px = static_cast<int>(px.height);
   st.azimuth_deg = o.azimuth_deg;
   st.elevation_deg = o.elevation_deg;
-  try {
-    scene3d::validate(st);
-  } catch (const std::exception& e) {
-    throw InputError(std::string("space-time view: ") + e.what());
-  }
+  scene3d::validate(st);  // its messages name the view already
   return st;
 }
 

@@ -10,7 +10,4 @@ namespace vochart::render3d {
 /// meshes marked over_translucent.
 void draw_world(const scene3d::Scene& scene, int supersample);
 
-/// Screen-space text on top: labels at their projected anchors, the title and the legend.
-void draw_overlay(const scene3d::Scene& scene, int supersample);
-
 }  // namespace vochart::render3d

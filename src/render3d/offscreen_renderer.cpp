@@ -3,6 +3,7 @@
 #include <string>
 
 #include "gl_passes.hpp"
+#include "text_overlay.hpp"
 #include "vochart/core/errors.hpp"
 #include "vochart/render3d/renderer.hpp"
 #include "vochart/render3d/supersample.hpp"
@@ -28,9 +29,10 @@ image::Raster OffscreenRenderer::render(const scene3d::Scene& scene) {
   }
   context_->make_current();
   draw_world(scene, supersample_);
-  draw_overlay(scene, supersample_);
   image::Raster frame;
   downsample(context_->read_pixels(), width_px_, height_px_, supersample_, frame);
+  // Text is drawn at the output size, where Cairo anti-aliases it itself.
+  composite(draw_overlay(scene), frame);
   return frame;
 }
 

@@ -30,9 +30,13 @@ Eigen::Vector3f Camera::eye() const {
   return target + distance * eye_direction(azimuth_deg, elevation_deg);
 }
 
+// From the azimuth alone: forward × up-axis normalised is the same vector at every elevation
+// below 90°, and this stays defined looking straight down, where that cross product vanishes.
+// Top-down, the screen's up is then the bearing away from the eye's azimuth, the limit of the
+// oblique views.
 Eigen::Vector3f Camera::right() const {
-  const Eigen::Vector3f forward = -eye_direction(azimuth_deg, elevation_deg);
-  return forward.cross(Eigen::Vector3f::UnitZ()).normalized();
+  const float az = azimuth_deg * kDegToRad;
+  return {-std::cos(az), std::sin(az), 0.0f};
 }
 
 Eigen::Vector3f Camera::up() const {

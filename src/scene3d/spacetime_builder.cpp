@@ -58,6 +58,9 @@ void add_legend(Scene& scene, const SimResult& result, const SpacetimeColours& c
   if (any_static)
     scene.legend.push_back(
         {"static target and safety cylinder", with_alpha(colours.danger, s52_alpha(2)), true});
+  if (std::any_of(scene.lines.begin(), scene.lines.end(),
+                  [](const Polyline& l) { return l.role == Role::CpaSegment; }))
+    scene.legend.push_back({"closest approach, with drop lines to the sea", colours.ink, false});
   if (!result.keyframes.empty()) {
     const char last = result.keyframes.back().label;
     const std::string span =
@@ -76,8 +79,8 @@ void validate(const SpacetimeOptions& o) {
   require(o.width_px >= 16 && o.width_px <= 8192, "width_px", o.width_px, "16..8192");
   require(o.height_px >= 16 && o.height_px <= 8192, "height_px", o.height_px, "16..8192");
   require(o.supersample >= 1 && o.supersample <= 4, "supersample", o.supersample, "1..4");
-  require(o.elevation_deg > 0.0 && o.elevation_deg <= 89.0, "elevation_deg", o.elevation_deg,
-          "above 0, at most 89");
+  require(o.elevation_deg > 0.0 && o.elevation_deg <= 90.0, "elevation_deg", o.elevation_deg,
+          "above 0, at most 90");
   if (o.azimuth_deg)
     require(std::isfinite(*o.azimuth_deg), "azimuth_deg", *o.azimuth_deg, "a finite bearing");
   if (o.vertical_nm_per_min) {
@@ -175,8 +178,10 @@ Scene build_spacetime_scene(const SimResult& result, const SpacetimeOptions& opt
   const SpacetimeScale scale = spacetime_scale(result, options);
   const GroundRect ground = ground_rect(result);
   const double duration_s = result.instants.back().t_s;
-  const double azimuth_deg =
-      options.azimuth_deg.value_or(result.instants.front().own.course_deg + 160.0);
+  // Looking straight down, the default puts north up, as on a chart.
+  const double default_azimuth_deg =
+      options.elevation_deg >= 90.0 ? 180.0 : result.instants.front().own.course_deg + 160.0;
+  const double azimuth_deg = options.azimuth_deg.value_or(default_azimuth_deg);
   const Eigen::AlignedBox3f frame(
       Eigen::Vector3f(static_cast<float>(ground.east_min_nm),
                       static_cast<float>(ground.north_min_nm), 0.0f),
@@ -191,6 +196,7 @@ Scene build_spacetime_scene(const SimResult& result, const SpacetimeOptions& opt
   const float tube_radius = static_cast<float>(0.0045 * ground.wider_side_nm());
   add_ground(scene, ground, colours);
   add_time_axis(scene, ground, scale, duration_s, colours);
+  add_depth_cues(scene, result, scale, colours);
   add_targets(scene, result, scale, tube_radius, colours);
   add_own_track(scene, result, scale, tube_radius, colours);
   add_key_frames(scene, result, scale, ground, tube_radius, colours);

@@ -37,9 +37,28 @@ void add_ground(Scene& scene, const GroundRect& ground, const SpacetimeColours& 
 void add_time_axis(Scene& scene, const GroundRect& ground, const SpacetimeScale& scale,
                    double duration_s, const SpacetimeColours& colours);
 
+/// Depth cues: every track's shadow on the ground, and per target the segment from the own ship
+/// to it at its closest approach, with the distance, and drop lines from both ends to the ground.
+void add_depth_cues(Scene& scene, const SimResult& result, const SpacetimeScale& scale,
+                    const SpacetimeColours& colours);
+
 }  // namespace vochart::scene3d
 
 namespace vochart::scene3d {
+
+/// Key frames closer in time than this fraction of the run share one slice and label.
+inline constexpr double kKeyFrameMergeFraction = 0.01;
+
+/// A target's name as the view writes it: its own, or "T1", "T2", … when it has none.
+std::string target_name(const TargetSpec& target, std::size_t j);
+
+/// A target's colour: ARPAT when it moves, DNGHL when static.
+Rgba target_colour(const TargetSpec& target, const SpacetimeColours& colours, float alpha = 1.0f);
+
+/// The own ship's and target j's positions at t_s, interpolated between recorded instants.
+Eigen::Vector3f own_point_at(const SimResult& result, const SpacetimeScale& scale, double t_s);
+Eigen::Vector3f target_point_at(const SimResult& result, const SpacetimeScale& scale, std::size_t j,
+                                double t_s);
 
 /// The own track as tubes, split where it enters or leaves a safety circle; the inside parts
 /// are Role::Violation in the danger colour.
@@ -51,8 +70,16 @@ void add_own_track(Scene& scene, const SimResult& result, const SpacetimeScale& 
 void add_targets(Scene& scene, const SimResult& result, const SpacetimeScale& scale,
                  float tube_radius, const SpacetimeColours& colours);
 
-/// A translucent slice per key frame, with the safety circles and the own position on it.
+/// A translucent slice per distinct key-frame time, with the safety circles and the own position
+/// on it. Frames closer in time than kKeyFrameMergeFraction of the run share one slice and one
+/// label
+/// ("(c, d)  12.3 min"); slice labels that would still meet on the screen are stacked.
 void add_key_frames(Scene& scene, const SimResult& result, const SpacetimeScale& scale,
                     const GroundRect& ground, float tube_radius, const SpacetimeColours& colours);
+
+/// Depth cues: every track's shadow on the ground, and per target the segment from the own ship
+/// to it at its closest approach, with the distance, and drop lines from both ends to the ground.
+void add_depth_cues(Scene& scene, const SimResult& result, const SpacetimeScale& scale,
+                    const SpacetimeColours& colours);
 
 }  // namespace vochart::scene3d

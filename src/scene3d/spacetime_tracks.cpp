@@ -42,10 +42,6 @@ double boundary_in(const SimResult& r, double t0_s, double t1_s) {
   return first;
 }
 
-Rgba target_colour(const TargetSpec& target, const SpacetimeColours& colours, float alpha = 1.0f) {
-  return with_alpha(target.is_static ? colours.danger : colours.target, alpha);
-}
-
 Eigen::Vector3f target_point(const SimResult& r, const SpacetimeScale& scale, std::size_t k,
                              std::size_t j) {
   const auto& p = r.instants[k].targets[j].position_m;
@@ -95,6 +91,18 @@ Label name_label(const Eigen::Vector3f& anchor, const std::string& text, float u
 }
 
 }  // namespace
+
+std::string target_name(const TargetSpec& target, std::size_t j) {
+  // Appended, not "T" + to_string(): GCC 12 misreads that operator+ as an overlapping memcpy
+  // (-Wrestrict) in release builds.
+  std::string name = target.name;
+  if (name.empty()) name.append("T").append(std::to_string(j + 1));
+  return name;
+}
+
+Rgba target_colour(const TargetSpec& target, const SpacetimeColours& colours, float alpha) {
+  return with_alpha(target.is_static ? colours.danger : colours.target, alpha);
+}
 
 void add_own_track(Scene& scene, const SimResult& r, const SpacetimeScale& scale, float tube_radius,
                    const SpacetimeColours& colours) {
@@ -177,75 +185,7 @@ void add_targets(Scene& scene, const SimResult& r, const SpacetimeScale& scale, 
         generator.push_back(c + radius * Eigen::Vector3f(std::cos(a), std::sin(a), 0.0f));
       outline(std::move(generator), 1.2f);
     }
-    // Appended, not "T" + to_string(): GCC 12 misreads that operator+ as an overlapping memcpy
-    // (-Wrestrict) in release builds.
-    std::string name = spec.name;
-    if (name.empty()) name.append("T").append(std::to_string(j + 1));
-    scene.labels.push_back(name_label(centres.back(), name, ui, colours));
-  }
-}
-
-void add_key_frames(Scene& scene, const SimResult& r, const SpacetimeScale& scale,
-                    const GroundRect& g, float tube_radius, const SpacetimeColours& colours) {
-  const float ui = pixel_scale(scene);
-  for (const auto& frame : r.keyframes) {
-    if (frame.instant >= r.instants.size()) continue;
-    const Instant& instant = r.instants[frame.instant];
-    const float z = scale.height_of(frame.t_s);
-    const Eigen::Vector3f c0(static_cast<float>(g.east_min_nm), static_cast<float>(g.north_min_nm),
-                             z);
-    const Eigen::Vector3f c1(static_cast<float>(g.east_max_nm), static_cast<float>(g.north_min_nm),
-                             z);
-    const Eigen::Vector3f c2(static_cast<float>(g.east_max_nm), static_cast<float>(g.north_max_nm),
-                             z);
-    const Eigen::Vector3f c3(static_cast<float>(g.east_min_nm), static_cast<float>(g.north_max_nm),
-                             z);
-    // A key frame at the start lies on the ground, which then stands in for its slice.
-    if (frame.t_s > 0.01 * r.instants.back().t_s) {
-      Mesh slice;
-      slice.role = Role::KeyFrameSlice;
-      slice.colour = with_alpha(colours.grid, 0.16f);
-      add_quad(slice, c0, c1, c2, c3, Eigen::Vector3f::UnitZ());
-      scene.meshes.push_back(std::move(slice));
-    }
-
-    auto line = [&](Path3 points, const Rgba& colour, float width_px,
-                    std::optional<std::size_t> target) {
-      Polyline l;
-      l.role = Role::KeyFrameOutline;
-      l.target = target;
-      l.colour = colour;
-      l.width_px = width_px * ui;
-      l.points = std::move(points);
-      scene.lines.push_back(std::move(l));
-    };
-    line({c0, c1, c2, c3, c0}, colours.outline, 1.0f, std::nullopt);
-    for (std::size_t j = 0; j < r.scenario.targets.size() && j < instant.targets.size(); ++j) {
-      line(horizontal_circle(target_point(r, scale, frame.instant, j),
-                             static_cast<float>(m_to_nm(r.scenario.targets[j].radius_m)),
-                             kCylinderSides),
-           target_colour(r.scenario.targets[j], colours), 1.8f, j);
-    }
-    line(horizontal_circle(scale.point(instant.own.x_m, instant.own.y_m, frame.t_s),
-                           3.0f * tube_radius, 24),
-         colours.own, 2.0f, std::nullopt);
-
-    // The label sits off the slice corner rightmost on the screen, away from the time axis.
-    Eigen::Vector3f anchor = c0;
-    float right_x = -std::numeric_limits<float>::max();
-    for (const auto& c : {c0, c1, c2, c3}) {
-      const float x = project(scene.camera, scene.width_px, scene.height_px, c).px.x();
-      if (x > right_x) right_x = x, anchor = c;
-    }
-    Label label;
-    label.anchor = anchor;
-    label.offset_px = Eigen::Vector2f(10.0f * ui, 0.0f);
-    label.text =
-        std::string("(") + frame.label + ")  " + format_number(frame.t_s / 60.0, 0.1) + " min";
-    label.colour = colours.ink;
-    label.cap_height_px = 15.0f * ui;
-    label.v_align = VAlign::Middle;
-    scene.labels.push_back(label);
+    scene.labels.push_back(name_label(centres.back(), target_name(spec, j), ui, colours));
   }
 }
 

@@ -187,6 +187,47 @@ TEST_CASE("the chosen palette colours the rendered page and sea", "[render3d][gl
   }
 }
 
+TEST_CASE("a top-down view (elevation 90) renders the scene, and differently from an oblique one",
+          "[render3d][gl][elevation]") {
+  const SimResult& result = test::paper_run(2);
+  scene3d::SpacetimeOptions options;
+  options.width_px = 480;
+  options.height_px = 360;
+  options.elevation_deg = 90.0;
+  const image::Raster top = render_spacetime_image(result, options, day());
+  options.elevation_deg = 30.0;
+  const image::Raster oblique = render_spacetime_image(result, options, day());
+  REQUIRE(top.rgb.size() == oblique.rgb.size());
+  // Non-empty: a good share of the image is not the page, and the own ship's track is there.
+  const chart::Rgb page = day().colour("UIBCK");
+  std::size_t drawn = 0, differ = 0;
+  for (int y = 0; y < top.height_px; ++y) {
+    for (int x = 0; x < top.width_px; ++x) {
+      const Rgb c = pixel(top, x, y);
+      drawn += c.r != page.r || c.g != page.g || c.b != page.b;
+      const Rgb o = pixel(oblique, x, y);
+      differ += c.r != o.r || c.g != o.g || c.b != o.b;
+    }
+  }
+  const std::size_t total = static_cast<std::size_t>(top.width_px * top.height_px);
+  CHECK(drawn > total / 6);
+  CHECK(differ > total / 10);
+  // Looking down, the own ship's start lies under its end: both are on the screen and the track
+  // between them is drawn in the own-ship colour.
+  options.elevation_deg = 90.0;
+  const scene3d::Scene scene = scene3d::build_spacetime_scene(result, options, day());
+  const auto scale = scene3d::spacetime_scale(result, options);
+  const auto& own = result.instants[result.instants.size() / 3].own;
+  const Eigen::Vector2f at =
+      scene3d::project(
+          scene.camera, scene.width_px, scene.height_px,
+          scale.point(own.x_m, own.y_m, result.instants[result.instants.size() / 3].t_s))
+          .px;
+  // Seen through the cylinders above it, the black tube darkens to no more than 100 a channel;
+  // page, sea and every translucent surface over the sea stay far lighter.
+  CHECK(any_near(top, at, 2, [](const Rgb& c) { return std::max({c.r, c.g, c.b}) < 100; }));
+}
+
 TEST_CASE("a renderer refuses a scene of another size", "[render3d][gl]") {
   const scene3d::Scene scene = scene3d::build_spacetime_scene(test::collision_run(), {}, day());
   OffscreenRenderer renderer(320, 240, 1);

@@ -1,8 +1,8 @@
 #pragma once
 // Draws an abstract scene (scene3d/) with legacy fixed-function GL into an offscreen context:
-// opaque meshes, lines, translucent meshes sorted back to front, then screen-space text.
-// Anti-aliasing by supersampling: the context is `supersample` times larger and the frame is
-// averaged down.
+// opaque meshes, lines, translucent meshes sorted back to front. Anti-aliasing by
+// supersampling: the context is `supersample` times larger and the frame is averaged down.
+// Labels, title and legend are then drawn with Cairo at the output size and blended on top.
 
 #include <memory>
 #include <string>

@@ -35,8 +35,11 @@ enum class Role {
   TargetTrack,
   SafetyCylinder,  ///< a target's safety circle swept along its track
   SafetyOutline,   ///< rings and silhouette lines of a safety cylinder
-  KeyFrameSlice,
+  KeyFrameSlice,   ///< one per distinct key-frame time (frames at one time share it)
   KeyFrameOutline,
+  Shadow,      ///< a track projected onto the ground (t = 0), muted
+  CpaSegment,  ///< own ship to a target at that target's closest approach
+  DropLine,    ///< from an end of a CPA segment straight down to the ground
 };
 
 /// A lit triangle list: three positions per triangle, one unit normal per position. Translucent

@@ -17,7 +17,8 @@ struct SpacetimeOptions {
   int height_px = 1200;
   /// Compass bearing of the camera from the encounter's centre. Default: the own ship's initial
   /// course + 160°, astern and a little to starboard, so the own track rises away from the eye
-  /// and the lateral gaps to the targets it passes open up across the image.
+  /// and the lateral gaps to the targets it passes open up across the image. Looking straight
+  /// down (elevation 90), 180: north up.
   std::optional<double> azimuth_deg;
   double elevation_deg = 24.0;  ///< of the camera above the ground, (0, 90]
   /// Vertical exaggeration: height of one minute in NM of the ground. Default: the run's
