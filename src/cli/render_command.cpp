@@ -72,7 +72,8 @@ CLI::App* add_render_subcommand(CLI::App& app, RenderCommandOptions& o) {
   cmd->add_option("--azimuth", o.azimuth_deg,
                   "Space-time camera bearing in degrees (default: astern of the own ship)");
   cmd->add_option("--elevation", o.elevation_deg,
-                  "Space-time camera elevation in degrees, (0, 90] (default 24)");
+                  "Space-time camera elevation in degrees, (0, 90] (default 24; 90 looks straight "
+                  "down, north up unless --azimuth)");
   return cmd;
 }
 
