@@ -7,6 +7,7 @@
 #include "vochart/io/scenario_loader.hpp"
 #include "vochart/render3d/renderer.hpp"
 #include "vochart/render3d/spacetime.hpp"
+#include "vochart/render3d/text_overlay.hpp"
 #include "vochart/sim/simulator.hpp"
 
 namespace {
@@ -25,6 +26,21 @@ void BM_SpacetimeSceneBuild(benchmark::State& state) {
     benchmark::DoNotOptimize(vochart::scene3d::build_spacetime_scene(result, options, day()));
 }
 BENCHMARK(BM_SpacetimeSceneBuild)->Unit(benchmark::kMillisecond);
+
+// The text layer of a frame: labels, title and legend drawn with Cairo, then blended over it.
+void BM_SpacetimeTextOverlay(benchmark::State& state) {
+  const auto result = scenario2();
+  const auto scene = vochart::scene3d::build_spacetime_scene(result, {}, day());
+  vochart::image::Raster frame;
+  frame.resize(scene.width_px, scene.height_px);
+  frame.fill({200, 230, 250});
+  for (auto _ : state) {
+    vochart::render3d::composite(vochart::render3d::draw_overlay(scene), frame);
+    benchmark::DoNotOptimize(frame.rgb.data());
+  }
+  state.counters["labels"] = static_cast<double>(scene.labels.size());
+}
+BENCHMARK(BM_SpacetimeTextOverlay)->Unit(benchmark::kMillisecond);
 
 void BM_SpacetimeContextCreation(benchmark::State& state) {
   if (!vochart::render3d::is_available()) {

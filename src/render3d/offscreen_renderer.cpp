@@ -3,7 +3,7 @@
 #include <string>
 
 #include "gl_passes.hpp"
-#include "text_overlay.hpp"
+#include "vochart/render3d/text_overlay.hpp"
 #include "vochart/core/errors.hpp"
 #include "vochart/render3d/renderer.hpp"
 #include "vochart/render3d/supersample.hpp"

@@ -1,8 +1,10 @@
-#include "text_overlay.hpp"
+#include "vochart/render3d/text_overlay.hpp"
 
 #include <cairo.h>
 
+#include <cmath>
 #include <memory>
+#include <numbers>
 #include <string>
 
 #include "vochart/chart/text_metrics.hpp"
@@ -30,14 +32,22 @@ float font_size_px(float cap_height_px) {
 }
 
 // Unhinted, so that layout is linear in size and the same on every machine (as the charts).
-void select_font(cairo_t* cr, float cap_height_px, bool bold) {
+void set_text_options(cairo_t* cr) {
   cairo_font_options_t* options = cairo_font_options_create();
   cairo_font_options_set_hint_metrics(options, CAIRO_HINT_METRICS_OFF);
   cairo_font_options_set_hint_style(options, CAIRO_HINT_STYLE_NONE);
   cairo_set_font_options(cr, options);
   cairo_font_options_destroy(options);
-  cairo_select_font_face(cr, kFontFamily, CAIRO_FONT_SLANT_NORMAL,
-                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+}
+
+// The two faces, made once: selecting a face by name asks fontconfig every time, which cost
+// more than drawing the text.
+void select_font(cairo_t* cr, float cap_height_px, bool bold) {
+  static cairo_font_face_t* const regular =
+      cairo_toy_font_face_create(kFontFamily, CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  static cairo_font_face_t* const heavy =
+      cairo_toy_font_face_create(kFontFamily, CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+  cairo_set_font_face(cr, bold ? heavy : regular);
   cairo_set_font_size(cr, font_size_px(cap_height_px));
 }
 
@@ -59,20 +69,25 @@ struct Run {
   Rgba colour;
 };
 
+constexpr int kHaloStamps = 12;
+
 // Halos of every text go down before any text, so no halo hides a neighbour's letters.
 class TextLayers {
  public:
   void add(Run run) { runs_.push_back(std::move(run)); }
 
   void draw(cairo_t* cr, const Rgba& halo) const {
-    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    // The halo is the text itself stamped around a ring: glyphs come from Cairo's cache, where
+    // stroking their outlines (the obvious halo) cost ten times more.
     set_colour(cr, halo);
     for (const Run& run : runs_) {
       select_font(cr, run.cap_height_px, run.bold);
-      cairo_move_to(cr, run.x_px, run.y_px);
-      cairo_text_path(cr, run.text.c_str());
-      cairo_set_line_width(cr, 0.35 * run.cap_height_px);
-      cairo_stroke(cr);
+      const double radius = 0.175 * run.cap_height_px;
+      for (int k = 0; k < kHaloStamps; ++k) {
+        const double a = 2.0 * std::numbers::pi * k / kHaloStamps;
+        cairo_move_to(cr, run.x_px + radius * std::cos(a), run.y_px + radius * std::sin(a));
+        cairo_show_text(cr, run.text.c_str());
+      }
     }
     for (const Run& run : runs_) {
       select_font(cr, run.cap_height_px, run.bold);
@@ -90,7 +105,11 @@ class TextLayers {
 // A scratch context for measuring text outside drawing.
 cairo_t* measuring_context() {
   static cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_A8, 1, 1);
-  thread_local Context cr(cairo_create(surface));
+  thread_local Context cr = [] {
+    Context made(cairo_create(surface));
+    set_text_options(made.get());
+    return made;
+  }();
   return cr.get();
 }
 
@@ -176,6 +195,7 @@ OverlayRaster draw_overlay(const scene3d::Scene& scene) {
       reinterpret_cast<unsigned char*>(out.argb.data()), CAIRO_FORMAT_ARGB32, scene.width_px,
       scene.height_px, stride));
   const Context cr(cairo_create(surface.get()));
+  set_text_options(cr.get());
   TextLayers layers;
   for (const auto& label : scene.labels) {
     const LabelBox box = label_box(scene, label);

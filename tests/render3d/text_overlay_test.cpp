@@ -1,7 +1,7 @@
 // The Cairo text layer of the space-time view: lettering (the decimal point that a stroke font
 // lost), blending over the GL frame, and label placement on every shipped scenario and on
 // generated encounters. None of it needs GL.
-#include "text_overlay.hpp"
+#include "vochart/render3d/text_overlay.hpp"
 
 #include <catch2/catch.hpp>
 #include <string>

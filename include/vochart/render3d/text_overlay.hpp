@@ -3,7 +3,7 @@
 // and the legend, drawn with Cairo in DejaVu Sans (the charts' font) into a transparent raster
 // of the image's size and blended over the GL frame. Text never goes through GL, so the view's
 // lettering is the charts' lettering and needs no font of its own (docs/architecture.md).
-// Internal to render3d; compiled with and without OSMesa.
+// Compiled with and without OSMesa (it needs no GL).
 
 #include <cstdint>
 #include <string_view>
