@@ -65,8 +65,9 @@ TEST_CASE("report --palette colours the report's 3D view too", "[cli][spacetime]
   fs::remove_all(dir);
 }
 
-TEST_CASE("--elevation takes (0, 90], 90 looking straight down, and refuses the rest in one line",
-          "[cli][spacetime][errors]") {
+TEST_CASE(
+    "render --elevation takes (0, 90], 90 looking straight down, and refuses the rest in one line",
+    "[cli][spacetime][errors]") {
   const fs::path dir = fresh_dir("spacetime-elevation");
   const std::string base = "render " + scenario_path("tian2015-scenario1.yaml") +
                            " --spacetime --spacetime-size 160x120 --format svg ";
