@@ -3,10 +3,10 @@
 #include <string>
 
 #include "gl_passes.hpp"
-#include "vochart/render3d/text_overlay.hpp"
 #include "vochart/core/errors.hpp"
 #include "vochart/render3d/renderer.hpp"
 #include "vochart/render3d/supersample.hpp"
+#include "vochart/render3d/text_overlay.hpp"
 
 namespace vochart::render3d {
 
