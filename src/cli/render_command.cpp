@@ -46,11 +46,7 @@ scene3d::SpacetimeOptions spacetime_options(const RenderCommandOptions& o) {
   st.height_px = static_cast<int>(px.height);
   st.azimuth_deg = o.azimuth_deg;
   st.elevation_deg = o.elevation_deg;
-  try {
-    scene3d::validate(st);
-  } catch (const std::exception& e) {
-    throw InputError(std::string("space-time view: ") + e.what());
-  }
+  scene3d::validate(st);  // its messages name the view already
   return st;
 }
 
@@ -76,7 +72,8 @@ CLI::App* add_render_subcommand(CLI::App& app, RenderCommandOptions& o) {
   cmd->add_option("--azimuth", o.azimuth_deg,
                   "Space-time camera bearing in degrees (default: astern of the own ship)");
   cmd->add_option("--elevation", o.elevation_deg,
-                  "Space-time camera elevation in degrees, (0, 90] (default 24)");
+                  "Space-time camera elevation in degrees, (0, 90] (default 24; 90 looks straight "
+                  "down, north up unless --azimuth)");
   return cmd;
 }
 
