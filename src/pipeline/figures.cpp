@@ -1,6 +1,7 @@
 #include "vochart/pipeline/figures.hpp"
 
 #include <algorithm>
+#include <variant>
 
 #include "vochart/chart/composite.hpp"
 #include "vochart/chart/keyframe_chart.hpp"
@@ -32,6 +33,21 @@ std::string known_formats() {
   std::string out;
   for (const FigureFormat& f : kFormats) out += (out.empty() ? "" : ", ") + std::string(f.name);
   return out;
+}
+
+// Where a key frame draws its chart: the bounds of its "sea" (the whole page without one).
+chart::RectMm sea_area(const chart::DisplayList& keyframe) {
+  const chart::Item* sea = keyframe.find("sea");
+  const auto* path = sea ? std::get_if<chart::Path>(&sea->shape) : nullptr;
+  if (!path || path->points.empty()) return keyframe.page();
+  double x0 = path->points[0].x_mm, y0 = path->points[0].y_mm, x1 = x0, y1 = y0;
+  for (const chart::PointMm& p : path->points) {
+    x0 = std::min(x0, p.x_mm);
+    y0 = std::min(y0, p.y_mm);
+    x1 = std::max(x1, p.x_mm);
+    y1 = std::max(y1, p.y_mm);
+  }
+  return {x0, y0, x1 - x0, y1 - y0};
 }
 
 }  // namespace
@@ -80,6 +96,26 @@ std::vector<Figure> scenario_figures(const SimResult& result, const std::vector<
          }});
   }
   return figures;
+}
+
+std::string thumbnail_png(const SimResult& result, const KeyFrame& frame,
+                          const render::RenderOptions& options, int width_px) {
+  const chart::ChartStyle style;
+  const chart::RectMm chart = sea_area(chart::build_keyframe(result, frame));
+  chart::DisplayList list;
+  const double edge_mm = chart.x_mm;  // the key frame's own page edge around its chart
+  list.width_mm = chart.width_mm + 2 * edge_mm;
+  list.height_mm = chart.height_mm + 2 * edge_mm;
+  list.background_token = style.page;
+  chart::PanelContent content;
+  content.inset = false;
+  content.grid_labels = false;
+  chart::draw_keyframe_panel(list, {edge_mm, edge_mm, chart.width_mm, chart.height_mm}, result,
+                             frame, style, content, chart::default_text_metrics());
+  list.sort_by_layer();
+  render::RenderOptions small = options;
+  small.dpi = width_px / (list.width_mm / 25.4);
+  return render::render(list, render::ImageFormat::Png, small);
 }
 
 std::string write_figure(const Figure& figure, const std::filesystem::path& folder,

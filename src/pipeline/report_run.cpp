@@ -109,11 +109,9 @@ ScenarioReport report_scenario(const ScenarioInput& input, const ReportSettings&
       io::write_file_atomic(folder.path() / "spacetime.png", png);
       page.spacetime = report::Figure{report::data_uri("image/png", png), kSpacetimeCaption};
     } else if (i == thumbnail_job && !r.keyframes.empty()) {
-      render::RenderOptions small = ro;
-      small.dpi = 24.0;
+      // Twice the index's 180 px, for high-density screens.
       out.thumbnail_data_uri =
-          report::data_uri("image/png", render::render(chart::build_keyframe(r, r.keyframes.back()),
-                                                       render::ImageFormat::Png, small));
+          report::data_uri("image/png", thumbnail_png(r, r.keyframes.back(), ro, 360));
     }
   });
   if (settings.replay) {

@@ -99,7 +99,12 @@ std::string render_index_page(const std::vector<BatchEntry>& entries, const Temp
     row.set("colreg_class", r.colreg.failures() > 0 ? "fail" : "pass");
     row.set("verdict_class", pass ? "pass" : "fail");
     row.set("verdict_word", verdict_status_name(r.verdict.status));
-    if (!e.thumbnail_data_uri.empty()) row.set("thumbnail", e.thumbnail_data_uri);
+    if (!e.thumbnail_data_uri.empty()) {
+      row.set("thumbnail", e.thumbnail_data_uri);
+      const char label = r.keyframes.empty() ? 'a' : r.keyframes.back().label;
+      row.set("thumbnail_href", fmt::format("{}/frame-{}.png", e.folder, label));
+      row.set("thumbnail_alt", fmt::format("key frame ({}) of {}", label, r.scenario.name));
+    }
     rows.push_back(row);
   }
   Data data;

@@ -7,6 +7,7 @@
 #include "vochart/report/batch_outputs.hpp"
 #include "vochart/report/colreg_text.hpp"
 #include "vochart/report/narrative.hpp"
+#include "vochart/report/time_text.hpp"
 
 namespace vochart::report {
 
@@ -18,9 +19,9 @@ Data encounter_row(const std::string& target, const EncounterEpisode& e) {
   d.set("encounter", std::string(encounter_name(e.type)));
   d.set("fixed", time_text(e.fixed_s));
   d.set("passed", e.passed_s ? time_text(*e.passed_s) : "not in the run");
-  d.set("geometry", fmt::format("range {:.0f} m, bearing {:+.1f}°, DCPA {:.0f} m, TCPA {:.0f} s",
+  d.set("geometry", fmt::format("range {:.0f} m, bearing {:+.1f}°, DCPA {:.0f} m, TCPA {}",
                                 e.at_fix.range_m, e.at_fix.relative_bearing_deg,
-                                e.at_fix.cpa.dcpa_m, e.at_fix.cpa.tcpa_s));
+                                e.at_fix.cpa.dcpa_m, time_text(e.at_fix.cpa.tcpa_s)));
   return d;
 }
 
@@ -60,8 +61,8 @@ void add_colreg_section(Data& data, const SimResult& r) {
       d.set("rule", c.rule);
       d.set("verdict", c.pass ? "pass" : "fail");
       d.set("score", fmt::format("{:.2f}", c.score));
-      d.set("t_s", fmt::format("{:.1f}", c.t_s));
-      d.set("text", c.text);
+      d.set("t_s", time_text(c.t_s));
+      d.set("text", with_time_text(c.text));  // the review's sentences count plain seconds
       checks.push_back(d);
       by_rule[std::stoi(c.rule)].push_back({name, &c});
     }

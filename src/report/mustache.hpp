@@ -1,11 +1,13 @@
 #pragma once
 // Rendering with kainjow-mustache, private to report/: a template that does not parse is an
-// InputError naming it.
+// InputError naming it; every {{value}} goes through html_text (escaped, numbers kept with their
+// units).
 
 #include <kainjow/mustache.hpp>
 #include <string>
 
 #include "vochart/core/errors.hpp"
+#include "vochart/report/html_text.hpp"
 
 namespace vochart::report {
 
@@ -15,6 +17,7 @@ inline std::string render_template(const std::string& text, const Data& data, co
   kainjow::mustache::mustache tmpl{text};
   if (!tmpl.is_valid())
     throw InputError(std::string("template ") + name + ": " + tmpl.error_message());
+  tmpl.set_custom_escape([](const std::string& plain) { return html_text(plain); });
   std::string out = tmpl.render(data);
   if (!tmpl.is_valid())
     throw InputError(std::string("template ") + name + ": " + tmpl.error_message());

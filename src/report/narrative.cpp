@@ -39,12 +39,6 @@ std::string course_text(double course_deg) {
   return fmt::format("{:05.1f}°", c >= 360.0 ? 0.0 : c);
 }
 
-std::string time_text(double t_s) {
-  const long total = std::lround(t_s);
-  if (total < 600) return fmt::format("{} s", total);
-  return fmt::format("{} min {:02d} s", total / 60, total % 60);
-}
-
 std::string keyframe_caption(const SimResult& r, const KeyFrame& k) {
   const Instant& in = r.instants[k.instant];
   std::string head = fmt::format("({}) t = {}: ", k.label, time_text(k.t_s));
@@ -196,7 +190,7 @@ std::string verdict_text(const SimResult& r) {
   text += ": ";
   if (!v.violated.empty()) text += "inside the safety circle of " + names(r, v.violated) + "; ";
   if (v.no_admissible_s > 0.0)
-    text += fmt::format("no admissible course for {:.1f} s; ", v.no_admissible_s);
+    text += "no admissible course for " + time_text(v.no_admissible_s) + "; ";
   return text + closest_text;
 }
 

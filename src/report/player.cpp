@@ -6,15 +6,17 @@
 
 #include "mustache.hpp"
 #include "vochart/core/check.hpp"
+#include "vochart/report/html_text.hpp"
 #include "vochart/report/narrative.hpp"
 #include "vochart/report/page_safety.hpp"
+#include "vochart/report/time_text.hpp"
 
 namespace vochart::report {
 
 namespace {
 
 std::string frame_label(const PlayerFrame& f) {
-  const std::string t = fmt::format("t = {:.1f} s", f.t_s);
+  const std::string t = "t = " + time_text(f.t_s);
   return f.keyframe_label == '\0' ? t : fmt::format("({}) {}", f.keyframe_label, t);
 }
 
@@ -31,20 +33,24 @@ std::string render_player(const Player& player, const SimResult& result,
   Data keys{Data::type::list};
   for (std::size_t i = 0; i < player.frames.size(); ++i) {
     const PlayerFrame& f = player.frames[i];
-    nlohmann::json j{{"t", f.t_s}, {"src", f.src}};
+    // Labels written here, not by the script, so that the player writes times as the page does.
+    nlohmann::json j{{"t", f.t_s}, {"label", bind_units(frame_label(f))}, {"src", f.src}};
     if (f.keyframe_label != '\0') {
       j["key"] = std::string(1, f.keyframe_label);
       Data k;
       k.set("index", std::to_string(i));
       k.set("label", std::string(1, f.keyframe_label));
-      k.set("t_s", fmt::format("{:.1f}", f.t_s));
+      k.set("time", time_text(f.t_s));
       keys.push_back(k);
     }
     frames.push_back(std::move(j));
   }
   nlohmann::json events = nlohmann::json::array();
   for (const TimelineEntry& e : timeline(result))
-    events.push_back({{"t", e.t_s}, {"kind", e.kind}, {"text", e.text}});
+    events.push_back({{"t", e.t_s},
+                      {"time", bind_units(time_text(e.t_s))},
+                      {"kind", e.kind},
+                      {"text", bind_units(e.text)}});
   const nlohmann::json json{
       {"fps", player.fps}, {"frames", std::move(frames)}, {"events", std::move(events)}};
 
@@ -52,8 +58,8 @@ std::string render_player(const Player& player, const SimResult& result,
   data.set("count", std::to_string(player.frames.size()));
   data.set("last_index", std::to_string(player.frames.size() - 1));
   data.set("fps", std::to_string(player.fps));
-  data.set("every_s", fmt::format("{:g}", player.every_s));
-  data.set("speed", fmt::format("{:g}", player.every_s * player.fps));
+  data.set("every", time_text(player.every_s));
+  data.set("speed", time_text(player.every_s * player.fps));
   data.set("width_px", std::to_string(player.width_px));
   data.set("height_px", std::to_string(player.height_px));
   data.set("first_src", player.frames.front().src);

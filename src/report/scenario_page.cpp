@@ -3,11 +3,13 @@
 #include <fmt/format.h>
 
 #include "colreg_section.hpp"
+#include "figure_data.hpp"
 #include "mustache.hpp"
 #include "vochart/core/units.hpp"
 #include "vochart/io/result_writer.hpp"
 #include "vochart/report/narrative.hpp"
 #include "vochart/report/page_safety.hpp"
+#include "vochart/report/time_text.hpp"
 
 namespace vochart::report {
 
@@ -65,26 +67,29 @@ Data parameters(const Scenario& s) {
   list.push_back(parameter("margin", fixed(a.margin_deg, 2), "°", "kept from every forbidden arc"));
   list.push_back(parameter("action range", a.action_range_m ? fixed(*a.action_range_m, 0) : "off",
                            "m", "targets farther away are ignored"));
-  list.push_back(parameter("TCPA horizon", a.tcpa_horizon_s ? fixed(*a.tcpa_horizon_s, 0) : "off",
-                           "s", "truncated VO: conflict only if TCPA ≤ horizon"));
+  list.push_back(parameter("TCPA horizon", a.tcpa_horizon_s ? time_text(*a.tcpa_horizon_s) : "off",
+                           "", "truncated VO: conflict only if TCPA ≤ horizon"));
   list.push_back(parameter("h / Δc", fmt::format("{} / {}", s.step_s, s.control_period_s), "s",
                            "RK4 step / control period"));
-  list.push_back(parameter("duration", fixed(s.duration_s, 0), "s", "simulated time"));
+  list.push_back(parameter("duration", time_text(s.duration_s), "", "simulated time"));
   return list;
-}
-
-Data figure(const Figure& f) {
-  Data d;
-  d.set("src", f.data_uri);
-  d.set("caption", f.caption);
-  return d;
 }
 
 std::string optional_fixed(const std::optional<double>& x, int decimals) {
   return x ? fixed(*x, decimals) : "–";
 }
 
+std::string optional_time(const std::optional<double>& t_s) { return t_s ? time_text(*t_s) : "–"; }
+
 }  // namespace
+
+Data figure_data(const Figure& f, const std::string& id) {
+  Data d;
+  d.set("id", id);
+  d.set("src", f.data_uri);
+  d.set("caption", f.caption);
+  return d;
+}
 
 std::string data_uri(std::string_view mime, std::string_view bytes) {
   static constexpr char kAlphabet[] =
@@ -127,7 +132,7 @@ std::string render_scenario_page(const ScenarioPage& page, const Templates& temp
   data.set("noise_mean_deg", fmt::format("{}", s.noise.mean_deg));
   data.set("noise_std_deg", fmt::format("{}", s.noise.stddev_deg));
   data.set("instants", std::to_string(r.instants.size()));
-  data.set("control_period_s", fmt::format("{}", s.control_period_s));
+  data.set("control_period", time_text(s.control_period_s));
 
   Data ships{Data::type::list};
   ships.push_back(ship_row(s.own_ship.name, "own ship", s.own_ship, "–"));
@@ -140,20 +145,23 @@ std::string render_scenario_page(const ScenarioPage& page, const Templates& temp
 
   Data keyframes{Data::type::list};
   for (std::size_t i = 0; i < r.keyframes.size() && i < page.keyframes.size(); ++i) {
-    Data k = figure(page.keyframes[i]);
+    Data k = figure_data(page.keyframes[i], std::string("frame-") + r.keyframes[i].label);
     k.set("label", std::string(1, r.keyframes[i].label));
     keyframes.push_back(k);
   }
   data.set("keyframes", keyframes);
-  if (page.composite) data.set("composite", figure(*page.composite));
-  data.set("plots", list_of(page.plots, figure));
-  if (page.spacetime) data.set("spacetime", figure(*page.spacetime));
+  if (page.composite) data.set("composite", figure_data(*page.composite, "figure-composite"));
+  Data plots{Data::type::list};
+  for (std::size_t i = 0; i < page.plots.size(); ++i)
+    plots.push_back(figure_data(page.plots[i], fmt::format("figure-plot-{}", i + 1)));
+  data.set("plots", plots);
+  if (page.spacetime) data.set("spacetime", figure_data(*page.spacetime, "figure-spacetime"));
   if (page.replay) data.set("replay", render_player(*page.replay, r, templates));
   data.set("img_src_extra", page.replay ? player_image_sources(*page.replay) : "");
 
   data.set("timeline", list_of(timeline(r), [](const TimelineEntry& e) {
              Data d;
-             d.set("t_s", fixed(e.t_s, 1));
+             d.set("t", time_text(e.t_s));
              d.set("kind", e.kind);
              d.set("text", e.text);
              return d;
@@ -164,8 +172,8 @@ std::string render_scenario_page(const ScenarioPage& page, const Templates& temp
     Data d;
     d.set("name", s.targets[i].name);
     d.set("min_distance_m", fixed(o.min_distance_m, 0));
-    d.set("t_min_distance_s", fixed(o.t_min_distance_s, 1));
-    d.set("cpa_time_s", optional_fixed(o.cpa_time_s, 1));
+    d.set("t_min_distance", time_text(o.t_min_distance_s));
+    d.set("cpa_time", optional_time(o.cpa_time_s));
     d.set("cpa_distance_m", optional_fixed(o.cpa_distance_m, 0));
     d.set("radius_m", fixed(s.targets[i].radius_m, 0));
     d.set("violated", o.violated ? "yes" : "no");

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "figure_data.hpp"
 #include "mustache.hpp"
 #include "vochart/report/batch_outputs.hpp"
 #include "vochart/report/page_safety.hpp"
@@ -99,13 +100,10 @@ std::string render_sweep_page(const SweepPage& page, const Templates& templates)
   data.set("parameters", list_of(spec.parameters,
                                  [](const io::SweepParameter& p) { return Data("path", p.path); }));
   data.set("cells", list_of(s.cells, cell_row));
-  const auto figure = [](const Figure& f) {
-    Data d;
-    d.set("src", f.data_uri);
-    d.set("caption", f.caption);
-    return d;
-  };
-  data.set("figures", list_of(page.figures, figure));
+  Data figures{Data::type::list};
+  for (std::size_t i = 0; i < page.figures.size(); ++i)
+    figures.push_back(figure_data(page.figures[i], fmt::format("figure-{}", i + 1)));
+  data.set("figures", figures);
   Data worst{Data::type::list};
   for (std::size_t i = 0; i < s.worst.size(); ++i) {
     const io::SweepWorstRun& w = s.worst[i];
@@ -124,8 +122,9 @@ std::string render_sweep_page(const SweepPage& page, const Templates& templates)
   }
   data.set("worst", worst);
   Data frames{Data::type::list};
-  for (const Figure& f : page.worst_keyframes) {
-    if (!f.data_uri.empty()) frames.push_back(figure(f));
+  for (std::size_t i = 0; i < page.worst_keyframes.size(); ++i) {
+    const Figure& f = page.worst_keyframes[i];
+    if (!f.data_uri.empty()) frames.push_back(figure_data(f, fmt::format("worst-{}", i + 1)));
   }
   data.set("keyframes", frames);
   return with_script_hashes(render_template(templates.sweep_page, data, "sweep.html.mustache"));

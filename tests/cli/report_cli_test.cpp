@@ -19,8 +19,10 @@ TEST_CASE("report writes one self-contained page with every figure and data file
   const std::string html = slurp(page);
   CHECK(std::count(html.begin(), html.end(), '\n') > 50);
   CHECK_THAT(html, Contains("data:image/svg+xml;base64,"));
+  // Times as docs/reports.md writes them, each number bound to its unit by no-break spaces.
   CHECK_THAT(html,
-             Contains("(b) t = 118 s: the own ship starts to alter course to starboard for TS1"));
+             Contains("(b) t\u00A0=\u00A01\u00A0min\u00A058\u00A0s\u00A0(118\u00A0s): the own ship "
+                      "starts to alter course to starboard for TS1"));
   for (const char* f : {"frame-a.png", "frame-b.svg", "frame-c.pdf", "composite.svg",
                         "plot-course.pdf", "trajectory.csv", "events.json", "summary.json"}) {
     CHECK(fs::is_regular_file(dir / "out/tian2015-scenario1" / f));

@@ -72,7 +72,7 @@ TEST_CASE("the worst run's command reproduces it as a report", "[cli][sweep]") {
   }
   // The report page embeds the worst runs' key frames and the study figures.
   const std::string index = slurp(dir / "out/index.html");
-  CHECK(count(index, "<figure>") >= 2 + 5);
+  CHECK(count(index, "<figure id=") >= 2 + 5);
   CHECK_THAT(index, Contains(command));
   CHECK_THAT(index, Contains("script-src 'sha256-"));
 }

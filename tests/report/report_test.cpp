@@ -7,6 +7,7 @@
 #include "support/temp_path.hpp"
 #include "vochart/io/scenario_loader.hpp"
 #include "vochart/report/batch_outputs.hpp"
+#include "vochart/report/html_text.hpp"
 #include "vochart/report/narrative.hpp"
 #include "vochart/report/scenario_page.hpp"
 #include "vochart/sim/simulator.hpp"
@@ -23,7 +24,8 @@ TEST_CASE("key-frame captions tell the paper's story of scenario 1", "[report][n
   CHECK_THAT(report::keyframe_caption(r, r.keyframes[0]),
              StartsWith("(a) t = 0 s: the ships start"));
   CHECK_THAT(report::keyframe_caption(r, r.keyframes[1]),
-             StartsWith("(b) t = 118 s: the own ship starts to alter course to starboard for TS1"));
+             StartsWith("(b) t = 1 min 58 s (118 s): the own ship starts to alter course to "
+                        "starboard for TS1"));
   const auto metres = [&](std::size_t i) {
     return std::to_string(std::lround(r.outcomes[i].min_distance_m)) + " m";
   };
@@ -69,8 +71,8 @@ TEST_CASE("a scenario page holds every section of a results section", "[report][
   }
   CHECK_THAT(html, Contains("4548.59") && Contains("225.03"));    // Table II values
   CHECK_THAT(html, Contains("the autopilot&apos;s set course"));  // the reference course row
-  CHECK_THAT(html,
-             Contains("(b) t = 118 s: the own ship starts to alter course to starboard for TS1"));
+  CHECK_THAT(html, Contains(report::html_text("(b) t = 1 min 58 s (118 s): the own ship starts "
+                                              "to alter course to starboard for TS1")));
   CHECK_THAT(html, Contains("Content-Security-Policy") && Contains("default-src 'none'"));
   CHECK(count_of(html, "http://") + count_of(html, "https://") == 0);  // nothing to fetch
   CHECK(count_of(html, "<img ") == r.keyframes.size() + 2);

@@ -44,6 +44,12 @@ struct Figure {
 std::vector<Figure> scenario_figures(const SimResult& result, const std::vector<KeyFrame>& frames,
                                      const chart::FigurePreset& preset);
 
+/// A batch index's thumbnail of key frame `frame` as PNG: the key frame's chart alone (same area,
+/// view and symbols as frame-<label>, without the sidebar's inset, data box and legend and
+/// without the border labels, which a thumbnail cannot show), `width_px` wide.
+std::string thumbnail_png(const SimResult& result, const KeyFrame& frame,
+                          const render::RenderOptions& options, int width_px);
+
 /// Builds the figure once and writes folder/<stem>.<ext> in every format; returns the bytes of
 /// the format `keep` when it is given (rendered once more when it is not among `formats`).
 std::string write_figure(const Figure& figure, const std::filesystem::path& folder,

@@ -11,14 +11,16 @@ namespace vochart::report {
 
 struct BatchEntry {
   const SimResult* result = nullptr;
-  std::string origin;              ///< scenario file
-  std::string folder;              ///< output folder of the scenario, relative to the index
-  std::string thumbnail_data_uri;  ///< empty for none
-  double run_time_s = 0.0;         ///< wall time to simulate and render (junit.xml with times only)
+  std::string origin;  ///< scenario file
+  std::string folder;  ///< output folder of the scenario, relative to the index
+  /// The chart of the run's last key frame; empty for none. Clicked, it opens that frame at
+  /// full size, <folder>/frame-<label>.png.
+  std::string thumbnail_data_uri;
+  double run_time_s = 0.0;  ///< wall time to simulate and render (junit.xml with times only)
 };
 
 /// The index page: one row per scenario (targets, closest distance / R, violations, verdict,
-/// COLREG rule checks, thumbnail, link to <folder>/index.html).
+/// COLREG rule checks, thumbnail opening its figure at full size, link to <folder>/index.html).
 std::string render_index_page(const std::vector<BatchEntry>& entries, const Templates& templates,
                               const std::string& title, const std::string& tool_version);
 

@@ -5,11 +5,12 @@
 #include <string>
 #include <vector>
 
+#include "vochart/report/time_text.hpp"
 #include "vochart/sim/result.hpp"
 
 namespace vochart::report {
 
-/// "(b) t = 118 s: the own ship starts to alter course to starboard for TS1".
+/// "(b) t = 1 min 58 s (118 s): the own ship starts to alter course to starboard for TS1".
 std::string keyframe_caption(const SimResult& result, const KeyFrame& keyframe);
 
 struct TimelineEntry {
@@ -27,8 +28,5 @@ std::string verdict_text(const SimResult& result);
 
 /// "%03.1f°" course text, e.g. "053.2°".
 std::string course_text(double course_deg);
-
-/// Seconds as "118 s" below ten minutes, else "12 min 05 s".
-std::string time_text(double t_s);
 
 }  // namespace vochart::report
