@@ -39,7 +39,8 @@ bool starts_a_number(std::string_view word) {
 
 // A unit, perhaps closing a clause: "m", "s,", "m)", "R;", "s:".
 bool is_unit_ending(std::string_view word) {
-  while (!word.empty() && std::string_view(",.;:)]!?").find(word.back()) != std::string_view::npos)
+  while (!word.empty() &&
+         std::string_view(",.;:)]!?\"'").find(word.back()) != std::string_view::npos)
     word.remove_suffix(1);
   return is_unit(word);
 }
