@@ -7,8 +7,11 @@
 #include <nlohmann/json.hpp>
 
 #include "support/cli_run.hpp"
+#include "support/png_decode.hpp"
 #include "vochart/anim/schedule.hpp"
 #include "vochart/io/scenario_loader.hpp"
+#include "vochart/report/html_text.hpp"
+#include "vochart/report/time_text.hpp"
 #include "vochart/sim/simulator.hpp"
 
 using namespace vochart::test;
@@ -82,6 +85,44 @@ TEST_CASE("a report opens offline in headless Chromium without errors or request
   fs::remove_all(dir);
 }
 
+TEST_CASE("a key frame opens full size over the page and closes back to it, without a script",
+          "[browser][report][zoom]") {
+  const fs::path dir = fresh_dir("browser-zoom");
+  REQUIRE(
+      run_vochart("report " + scenario_path("tian2015-scenario1.yaml") + " -o out --no-replay", dir)
+          .exit_code == 0);
+  const fs::path page = dir / "out/tian2015-scenario1/index.html";
+  // Screenshots of the page as opened, with the overlay's anchor as fragment (what a click on
+  // key frame (c) does), and with the close link's fragment (what a click on the overlay does).
+  const auto screenshot = [&](const std::string& fragment) {
+    const fs::path shot = dir / ("shot" + std::to_string(fragment.size()) + ".png");
+    const std::string cmd = "timeout 120 chromium" + std::string(kChromiumFlags) +
+                            " --user-data-dir='" + (dir / "profile").string() +
+                            "' --window-size=1000,800 --screenshot='" + shot.string() +
+                            "' 'file://" + page.string() + fragment + "' >/dev/null 2>&1";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    return decode_png(slurp(shot));
+  };
+  const auto grey = [](const DecodedPng& image, int x, int y) {
+    const auto at = (static_cast<std::size_t>(y) * image.width_px + x) * image.channels;
+    return (image.pixels[at] + image.pixels[at + 1] + image.pixels[at + 2]) / 3;
+  };
+  const DecodedPng plain = screenshot(""), open = screenshot("#zoom-frame-c"),
+                   closed = screenshot("#frame-c");
+  REQUIRE(open.width_px == 1000);
+  // The page's white margin becomes the overlay's dark backdrop in every corner …
+  for (const auto& [x, y] : {std::pair{4, 4}, {995, 4}, {4, 795}, {995, 795}}) {
+    CHECK(grey(plain, x, y) > 240);
+    CHECK(grey(open, x, y) < 40);
+    CHECK(grey(closed, x, y) > 240);
+  }
+  // … and the frame fills the window's middle: its chart, not the backdrop.
+  int lit = 0;
+  for (int x = 200; x < 800; x += 20) lit += grey(open, x, 400) > 120 ? 1 : 0;
+  CHECK(lit > 25);
+  fs::remove_all(dir);
+}
+
 TEST_CASE("the batch index opens in headless Chromium without errors or requests",
           "[browser][batch]") {
   const fs::path dir = fresh_dir("browser-index");
@@ -112,15 +153,20 @@ TEST_CASE("the report's replay player steps to a frame and shows its time", "[br
                    [&](const vochart::anim::ReplayFrame& f) { return f.instant == b.instant; });
   REQUIRE(frame_b != frames.end());
   const auto at_b = static_cast<std::size_t>(frame_b - frames.begin());
-  char expected_b[64];
-  std::snprintf(expected_b, sizeof expected_b, "(b) t = %.1f s", b.t_s);
+  // The page's time format (docs/reports.md), no-break spaces as Chromium serialises them.
+  const auto shown = [](const std::string& label) {
+    std::string text = vochart::report::bind_units(label);
+    for (auto at = text.find("\xC2\xA0"); at != std::string::npos; at = text.find("\xC2\xA0"))
+      text.replace(at, 2, "&nbsp;");
+    return text;
+  };
+  const std::string expected_b = shown("(b) t = " + vochart::report::time_text(b.t_s));
   const std::size_t plain = at_b + 1;
   REQUIRE(frames.at(plain).keyframe_label == '\0');
-  char expected_plain[64];
-  std::snprintf(expected_plain, sizeof expected_plain, "t = %.1f s", frames[plain].t_s);
+  const std::string expected_plain = shown("t = " + vochart::report::time_text(frames[plain].t_s));
 
   for (const auto& [index, text] :
-       {std::pair{at_b, std::string(expected_b)}, std::pair{plain, std::string(expected_plain)}}) {
+       {std::pair{at_b, expected_b}, std::pair{plain, expected_plain}}) {
     const PageVisit v =
         visit(dir / "out/tian2015-scenario2/index.html", dir, "?frame=" + std::to_string(index));
     INFO(v.log);
