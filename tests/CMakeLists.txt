@@ -42,6 +42,7 @@ vochart_test_suite(anim LIBS vochart_anim vochart_io ZLIB::ZLIB)
 vochart_test_suite(report LIBS vochart_report vochart_io)
 vochart_test_suite(fuzz LIBS vochart_chart vochart_io)  # replays tests/fuzz/corpus and regressions
 vochart_test_suite(sweep LIBS vochart_pipeline nlohmann_json::nlohmann_json fmt::fmt)
+vochart_test_suite(pipeline LIBS vochart_pipeline vochart_io ZLIB::ZLIB)
 vochart_test_suite(cli LIBS vochart_io nlohmann_json::nlohmann_json)
 vochart_test_suite(browser LIBS vochart_anim vochart_report vochart_io nlohmann_json::nlohmann_json
                    ZLIB::ZLIB)

@@ -98,8 +98,7 @@ std::vector<Figure> scenario_figures(const SimResult& result, const std::vector<
   return figures;
 }
 
-std::string thumbnail_png(const SimResult& result, const KeyFrame& frame,
-                          const render::RenderOptions& options, int width_px) {
+chart::DisplayList thumbnail_chart(const SimResult& result, const KeyFrame& frame) {
   const chart::ChartStyle style;
   const chart::RectMm chart = sea_area(chart::build_keyframe(result, frame));
   chart::DisplayList list;
@@ -113,6 +112,12 @@ std::string thumbnail_png(const SimResult& result, const KeyFrame& frame,
   chart::draw_keyframe_panel(list, {edge_mm, edge_mm, chart.width_mm, chart.height_mm}, result,
                              frame, style, content, chart::default_text_metrics());
   list.sort_by_layer();
+  return list;
+}
+
+std::string thumbnail_png(const SimResult& result, const KeyFrame& frame,
+                          const render::RenderOptions& options, int width_px) {
+  const chart::DisplayList list = thumbnail_chart(result, frame);
   render::RenderOptions small = options;
   small.dpi = width_px / (list.width_mm / 25.4);
   return render::render(list, render::ImageFormat::Png, small);

@@ -44,9 +44,11 @@ struct Figure {
 std::vector<Figure> scenario_figures(const SimResult& result, const std::vector<KeyFrame>& frames,
                                      const chart::FigurePreset& preset);
 
-/// A batch index's thumbnail of key frame `frame` as PNG: the key frame's chart alone (same area,
+/// A batch index's thumbnail of key frame `frame`: the key frame's chart alone (the same area,
 /// view and symbols as frame-<label>, without the sidebar's inset, data box and legend and
-/// without the border labels, which a thumbnail cannot show), `width_px` wide.
+/// without the border labels, which a thumbnail cannot show; docs/reports.md "Thumbnails").
+chart::DisplayList thumbnail_chart(const SimResult& result, const KeyFrame& frame);
+/// thumbnail_chart as PNG, `width_px` wide.
 std::string thumbnail_png(const SimResult& result, const KeyFrame& frame,
                           const render::RenderOptions& options, int width_px);
 
