@@ -11,6 +11,17 @@ bool is_name_char(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
 }
 
+// Where in VALUE a YAML syntax error is, as a 1-based character (line and column when the
+// value spans lines); nothing when yaml-cpp gives no position.
+std::string where_in_value(const YAML::Mark& mark) {
+  if (mark.is_null() || mark.column < 0) return "";
+  if (mark.line > 0) {
+    return " (line " + std::to_string(mark.line + 1) + ", column " +
+           std::to_string(mark.column + 1) + ")";
+  }
+  return " (at character " + std::to_string(mark.column + 1) + ")";
+}
+
 }  // namespace
 
 std::vector<PathStep> parse_key_path(std::string_view path, const std::string& origin) {
@@ -56,7 +67,8 @@ void apply_overrides(YAML::Node& root, const std::vector<SetOverride>& overrides
     try {
       value = YAML::Load(o.value);
     } catch (const YAML::Exception& e) {
-      throw InputError(o.origin + ": the value is not YAML: " + e.msg);
+      throw InputError(o.origin + ": key '" + o.path + "': the value is not YAML" +
+                       where_in_value(e.mark) + ": " + e.msg);
     }
     if (!root.IsMap()) throw InputError(o.origin + ": the scenario is not a mapping");
     YAML::Node node;

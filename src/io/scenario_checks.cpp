@@ -147,6 +147,12 @@ void check_avoidance(const YamlReader& avoidance, const AvoidanceSettings& a) {
 }
 
 void check_waypoint(const YamlReader& waypoint, const Eigen::Vector2d& position_m) {
+  if (waypoint.node().IsSequence()) {  // a pair [x_m, y_m]: blame the element
+    const std::vector<YamlReader> xy = waypoint.elements();
+    require_at_most(xy[0], "", position_m.x(), kMaxCoordinateM, "kMaxCoordinateM", "m");
+    require_at_most(xy[1], "", position_m.y(), kMaxCoordinateM, "kMaxCoordinateM", "m");
+    return;
+  }
   require_at_most(waypoint, waypoint.has("x_nm") ? "x_nm" : "x_m", position_m.x(), kMaxCoordinateM,
                   "kMaxCoordinateM", "m");
   require_at_most(waypoint, waypoint.has("y_nm") ? "y_nm" : "y_m", position_m.y(), kMaxCoordinateM,

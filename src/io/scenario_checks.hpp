@@ -24,7 +24,7 @@ void check_radius(const YamlReader& r, const char* key, double radius_m);
 /// Noise and avoidance settings (their readers; `r.node()` may be absent).
 void check_noise(const YamlReader& noise, const CourseNoise& n);
 void check_avoidance(const YamlReader& avoidance, const AvoidanceSettings& a);
-/// One waypoint of `own_ship.route` (its reader) within the coordinate limit.
+/// One waypoint of `own_ship.route` (its reader: a mapping or a pair) within the coordinate limit.
 void check_waypoint(const YamlReader& waypoint, const Eigen::Vector2d& position_m);
 /// Own-ship model ranges, then whether RK4 and the autopilot are stable at the scenario's
 /// integration step and control period (own-ship reader, the root for locating timing keys).

@@ -74,7 +74,18 @@ ShipSpec read_own_ship(const YamlReader& r) {
   return ship;
 }
 
-// `own_ship.route`: waypoints after the start position, each {x_m|x_nm, y_m|y_nm}.
+// One waypoint written as a pair [x_m, y_m], the short form that fits on a command line
+// (`--set own_ship.route=[[0,0],[0,5000]]`).
+Eigen::Vector2d read_waypoint_pair(const YamlReader& w) {
+  const std::vector<YamlReader> xy = w.elements();
+  if (xy.size() != 2) {
+    w.fail("a waypoint is {x_m|x_nm, y_m|y_nm} or a pair [x_m, y_m], found a list of " +
+           std::to_string(xy.size()) + (xy.size() == 1 ? " element" : " elements"));
+  }
+  return {xy[0].number(), xy[1].number()};
+}
+
+// `own_ship.route`: waypoints after the start position, each {x_m|x_nm, y_m|y_nm} or [x_m, y_m].
 std::vector<Eigen::Vector2d> read_route(const YamlReader& own) {
   std::vector<Eigen::Vector2d> route;
   const std::vector<YamlReader> waypoints = own.sequence("route");
@@ -82,6 +93,11 @@ std::vector<Eigen::Vector2d> read_route(const YamlReader& own) {
               std::to_string(waypoints.size()) + " waypoints, over the limit kMaxWaypoints = " +
                   std::to_string(kMaxWaypoints) + " (README \"Limits\")");
   for (const YamlReader& w : waypoints) {
+    if (w.node().IsSequence()) {
+      route.push_back(read_waypoint_pair(w));
+      check_waypoint(w, route.back());
+      continue;
+    }
     w.expect_map({"x_m", "x_nm", "y_m", "y_nm"});
     route.emplace_back(w.one_of("x_m", "x_nm", kMetresPerNauticalMile),
                        w.one_of("y_m", "y_nm", kMetresPerNauticalMile));

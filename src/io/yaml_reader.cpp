@@ -87,8 +87,13 @@ std::vector<YamlReader> YamlReader::sequence(const char* key) const {
   if (!value.IsDefined() || value.IsNull()) return out;
   if (!value.IsSequence())
     fail_at(value, key, std::string("expected a list, found ") + type_name(value));
-  for (std::size_t i = 0; i < value.size(); ++i) {
-    out.emplace_back(value[i], file_, key_path(key) + "[" + std::to_string(i) + "]", overrides_);
+  return child(key).elements();
+}
+
+std::vector<YamlReader> YamlReader::elements() const {
+  std::vector<YamlReader> out;
+  for (std::size_t i = 0; i < node_.size(); ++i) {
+    out.emplace_back(node_[i], file_, path_ + "[" + std::to_string(i) + "]", overrides_);
   }
   return out;
 }
@@ -112,6 +117,8 @@ double YamlReader::number(const char* key) const {
   if (!value.IsDefined() || value.IsNull()) fail_at(node_, key, "missing required number");
   return as_number(value, key);
 }
+
+double YamlReader::number() const { return as_number(node_, ""); }
 
 double YamlReader::number_or(const char* key, double fallback) const {
   return optional_number(key).value_or(fallback);

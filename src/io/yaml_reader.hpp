@@ -38,8 +38,11 @@ class YamlReader {
   YamlReader child(const char* key) const;
   /// The elements of a sequence at `key` (empty when absent).
   std::vector<YamlReader> sequence(const char* key) const;
+  /// The elements of this node, a sequence, each at `path[i]`.
+  std::vector<YamlReader> elements() const;
 
   double number(const char* key) const;  ///< required finite number
+  double number() const;                 ///< this node: a required finite number
   double number_or(const char* key, double fallback) const;
   std::optional<double> optional_number(const char* key) const;
   /// Required text: UTF-8 without control characters other than tab and line breaks.

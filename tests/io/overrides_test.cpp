@@ -135,3 +135,80 @@ TEST_CASE("a bad override is refused with the option named, not a line of the fi
     CHECK(e.key() == "bogus");
   }
 }
+
+TEST_CASE("a list-valued key is set by a YAML flow value, as if written in the file",
+          "[io][overrides][lists]") {
+  // The oracle: the same list written into the file in block style, loaded plainly.
+  const Scenario edited = io::load_scenario_text(
+      replaced(kBase, "own_ship: {x_m: 0, y_m: 0, course_deg: 0, speed_mps: 6}",
+               "own_ship:\n  x_m: 0\n  y_m: 0\n  course_deg: 0\n  speed_mps: 6\n  route:\n"
+               "    - {x_m: 0, y_m: 0}\n    - {x_m: 0, y_m: 5000}"),
+      "edited.yaml");
+  REQUIRE(edited.own_route_m.size() == 2);
+  SECTION("waypoints as pairs [x_m, y_m]") {
+    const Scenario s = with({"own_ship.route=[[0,0],[0,5000]]"});
+    CHECK(s.own_route_m == edited.own_route_m);
+    CHECK(s.overrides == std::vector<std::string>{"own_ship.route=[[0,0],[0,5000]]"});
+  }
+  SECTION("waypoints as mappings, in metres or nautical miles, mixed with pairs") {
+    CHECK(with({"own_ship.route=[{x_m: 0, y_m: 0}, {x_nm: 0, y_m: 5000}]"}).own_route_m ==
+          edited.own_route_m);
+    CHECK(with({"own_ship.route=[[0, 0], {x_m: 0, y_nm: 2}]"}).own_route_m ==
+          std::vector<Eigen::Vector2d>{{0.0, 0.0}, {0.0, 2.0 * 1852.0}});
+  }
+  SECTION("an empty list or an empty value restores the line of the initial course") {
+    CHECK(with({"own_ship.route=[[0,0],[0,5000]]", "own_ship.route=[]"}).own_route_m.empty());
+    CHECK(with({"own_ship.route=[[0,0],[0,5000]]", "own_ship.route="}).own_route_m.empty());
+  }
+  SECTION("one waypoint of a route the file has") {
+    CHECK(with({"own_ship.route=[[0,0],[0,5000]]", "own_ship.route[1]=[100, 200]"}).own_route_m ==
+          std::vector<Eigen::Vector2d>{{0.0, 0.0}, {100.0, 200.0}});
+  }
+  SECTION("other lists: key frames, the targets, one target") {
+    CHECK(with({"keyframes_s=[0, 120, 300]"}).keyframe_times_s ==
+          std::vector<double>{0.0, 120.0, 300.0});
+    const Scenario one =
+        with({"targets=[{name: A, x_m: 3000, y_m: 0, course_deg: 180, speed_mps: 5}]"});
+    REQUIRE(one.targets.size() == 1);
+    CHECK(one.targets[0].name == "A");
+    CHECK(one.targets[0].speed_mps == 5.0);
+    const Scenario second =
+        with({"targets[1]={name: B, kind: static, x_m: 2000, y_m: 500, radius_m: 200}"});
+    REQUIRE(second.targets.size() == 2);
+    CHECK(second.targets[1].name == "B");
+    CHECK(second.targets[1].is_static);
+    CHECK(second.targets[1].radius_m == 200.0);
+  }
+}
+
+TEST_CASE("a bad list value is refused with the option and the element's key named",
+          "[io][overrides][lists][errors]") {
+  const std::string route = "base.yaml: --set own_ship.route=";
+  CHECK(error_of({"own_ship.route=[[0,0],[0]]"}) ==
+        route + "[[0,0],[0]]: key 'own_ship.route[1]': a waypoint is {x_m|x_nm, y_m|y_nm} or a " +
+            "pair [x_m, y_m], found a list of 1 element");
+  CHECK(error_of({"own_ship.route=[[0,0,0]]"}) ==
+        route + "[[0,0,0]]: key 'own_ship.route[0]': a waypoint is {x_m|x_nm, y_m|y_nm} or a " +
+            "pair [x_m, y_m], found a list of 3 elements");
+  CHECK(error_of({"own_ship.route=[[0,east]]"}) ==
+        route + "[[0,east]]: key 'own_ship.route[0][1]': expected a number, found 'east'");
+  CHECK(error_of({"own_ship.route=[[0,[1]]]"}) ==
+        route + "[[0,[1]]]: key 'own_ship.route[0][1]': expected a number, found a list");
+  CHECK(error_of({"own_ship.route=[[1e9,0]]"}) ==
+        route + "[[1e9,0]]: key 'own_ship.route[0][0]': 1e+09 m is over the limit " +
+            "kMaxCoordinateM = 1e+06 m (README \"Limits\")");
+  CHECK(error_of({"own_ship.route=[[0,0],{x_m: 1}]"}) ==
+        route + "[[0,0],{x_m: 1}]: key 'own_ship.route[1].y_m': missing required number (or " +
+            "y_nm)");
+  CHECK(error_of({"own_ship.route=5000"}) ==
+        route + "5000: key 'own_ship.route': expected a list, found a scalar");
+  CHECK(error_of({"own_ship.route=[[0,0],[0,5000]"}) ==
+        route + "[[0,0],[0,5000]: key 'own_ship.route': the value is not YAML (at character " +
+            "1): end of sequence flow not found");
+  CHECK(error_of({"keyframes_s=[0, soon]"}) ==
+        "base.yaml: --set keyframes_s=[0, soon]: key 'keyframes_s[1]': expected a number, found "
+        "'soon'");
+  CHECK(error_of({"targets=[{name: A, x_m: 3000, y_m: 0, speed_mps: 5}]"}) ==
+        "base.yaml: --set targets=[{name: A, x_m: 3000, y_m: 0, speed_mps: 5}]: key "
+        "'targets[0].course_deg': missing required number");
+}

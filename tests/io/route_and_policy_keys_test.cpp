@@ -99,3 +99,21 @@ TEST_CASE("the colreg policy's keys are read, checked and written into the param
   CHECK_THAT(error_of(valid_plus("avoidance:\n  policy: kuwata")).what(),
              Contains("known: nearest-current, colreg"));
 }
+
+TEST_CASE("a waypoint may be written as a pair [x_m, y_m] in the file", "[io][loader][route]") {
+  const Scenario s = io::load_scenario_text(
+      valid_with(kRouteLine, "  speed_mps: 6\n  route: [[5000, 0], {x_nm: 3, y_nm: 2}]\ntargets:"),
+      "route.yaml");
+  CHECK(s.own_route_m == std::vector<Eigen::Vector2d>{{5000.0, 0.0}, {3.0 * 1852.0, 2.0 * 1852.0}});
+  const ScenarioError e =
+      error_of(valid_with(kRouteLine, "  speed_mps: 6\n  route:\n    - [5000]\ntargets:"));
+  CHECK(e.key() == "own_ship.route[0]");
+  CHECK(e.line() == 9);
+  CHECK(e.column() == 7);
+  CHECK_THAT(e.what(), Contains("or a pair [x_m, y_m], found a list of 1 element"));
+  const ScenarioError f =
+      error_of(valid_with(kRouteLine, "  speed_mps: 6\n  route:\n    - [5000, x]\ntargets:"));
+  CHECK(f.key() == "own_ship.route[0][1]");
+  CHECK(f.line() == 9);
+  CHECK(f.column() == 14);
+}
