@@ -2,6 +2,7 @@
 // properties it is built for, checked on the recorded runs with oracles independent of the
 // policy (distances from the simulator, turns from the headings, Rule 17's point recomputed from
 // the recorded geometry) and with the compliance review.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -160,12 +161,32 @@ TEST_CASE("the colreg policy's alterations are readily apparent (Rule 8)",
 }
 
 TEST_CASE("the colreg policy ends within 0.1 NM of its route once every target is passed",
-          "[sim][colreg-policy][generated]") {
+          "[sim][colreg-policy][generated][route]") {
+  const double within_m = 0.1 * kMetresPerNauticalMile;
   for (const PolicyRun& run : colreg_runs()) {
     const SimResult& r = run.result;
     INFO(r.scenario.name);
     CHECK(r.route.max_cross_track_m > 100.0);  // it did leave the route to avoid
-    CHECK(std::abs(r.route.final_cross_track_m) <= 0.1 * kMetresPerNauticalMile);
+    // The last instant an encounter the own ship acted in was held (one it stood on throughout
+    // never took it off the route), from the recorded episodes and action events.
+    std::size_t k_over = 0;
+    for (std::size_t i = 0; i < r.colreg.targets.size(); ++i) {
+      for (const EncounterEpisode& e : r.colreg.targets[i].episodes) {
+        const bool acted = std::any_of(r.events.begin(), r.events.end(), [&](const Event& ev) {
+          return ev.kind == EventKind::ActionFor && ev.target == i &&
+                 ev.t_s >= r.instants[e.fixed_instant].t_s &&
+                 ev.t_s <= r.instants[e.end_instant].t_s;
+        });
+        if (acted) k_over = std::max(k_over, e.end_instant);
+      }
+    }
+    INFO("last encounter acted in held until " << r.instants[k_over].t_s << " s");
+    // The run leaves time enough: more than a straight run at the route from where the own ship
+    // was then, so that a failure below is the guidance's, not the duration's.
+    const double left_s = r.instants.back().t_s - r.instants[k_over].t_s;
+    REQUIRE(left_s * r.scenario.own_ship.speed_mps >
+            std::abs(r.instants[k_over].cross_track_m) + within_m);
+    CHECK(std::abs(r.route.final_cross_track_m) <= within_m);
     CHECK(std::abs(r.instants.back().cross_track_m - r.route.final_cross_track_m) < 1e-9);
   }
 }
