@@ -7,6 +7,7 @@
 
 #include "vochart/anim/ffmpeg_writer.hpp"
 #include "vochart/anim/frame_raster.hpp"
+#include "vochart/anim/replay_view.hpp"
 #include "vochart/anim/schedule.hpp"
 #include "vochart/chart/palette.hpp"
 #include "vochart/core/parallel.hpp"
@@ -23,11 +24,18 @@ const SimResult& scenario2() {
   return run;
 }
 
-// 600 frames over the 900 s run: one every 1.5 s (plus the key frames, cut back to 600).
+// 600 frames over the 900 s run: one every 1.5 s (601 with t = 900 s, cut back to 600).
 std::vector<anim::ReplayFrame> six_hundred_frames() {
   auto frames = anim::frame_schedule(scenario2(), 1.5);
   frames.resize(600);
   return frames;
+}
+
+// The default framing (auto: the whole run fitted).
+const anim::ReplayView& view2() {
+  static const anim::ReplayView view =
+      anim::plan_replay_view(scenario2(), anim::ReplayViewMode::Auto);
+  return view;
 }
 
 // What `vochart animate --format mp4 --size 1280x720` does per video, without the simulation.
@@ -46,7 +54,7 @@ void BM_AnimMp4600Frames1280x720(benchmark::State& state) {
     run_ordered<image::Raster>(
         frames.size(), default_jobs(),
         [&](std::size_t i, image::Raster& r) {
-          anim::render_frame_into(anim::build_replay_frame(run, frames[i]), day, size, r);
+          anim::render_frame_into(anim::build_replay_frame(run, frames[i], view2()), day, size, r);
         },
         [&](std::size_t, image::Raster& r) { video.write(r); });
     video.finish();
@@ -66,7 +74,8 @@ void BM_AnimRender600Frames1280x720(benchmark::State& state) {
     run_ordered<image::Raster>(
         frames.size(), default_jobs(),
         [&](std::size_t i, image::Raster& r) {
-          anim::render_frame_into(anim::build_replay_frame(run, frames[i]), day, {1280, 720}, r);
+          anim::render_frame_into(anim::build_replay_frame(run, frames[i], view2()), day,
+                                  {1280, 720}, r);
         },
         [&](std::size_t, image::Raster& r) { benchmark::DoNotOptimize(r.rgb.data()); });
   }
@@ -83,7 +92,7 @@ void BM_AnimOneFrame1280x720(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(
-        anim::render_frame(anim::build_replay_frame(run, frames[i]), day, {1280, 720}));
+        anim::render_frame(anim::build_replay_frame(run, frames[i], view2()), day, {1280, 720}));
     i = (i + 37) % frames.size();
   }
 }

@@ -44,7 +44,7 @@ void draw_hazards_and_circles(const FrameContext& c) {
     const bool danger = c.now.decision.targets[i].conflict || is_static(c, i);
     add_circle(c, Layer::Hazards, "safety-circle:" + c.target_name(i), at, r_mm,
                stroke(danger ? st.danger : st.circle, st.thin_mm, st.dash_mm), std::nullopt);
-    if (is_static(c, i)) {
+    if (is_static(c, i) && c.view.area().contains(at)) {
       // A static target is a hazard: a danger highlight, DNGHL at transparency 3 with an outline.
       c.add(Layer::Hazards, "hazard-area:" + c.target_name(i),
             Arc{at, r_mm, 0.0, 360.0, false, std::nullopt, fill(st.danger, 3)});

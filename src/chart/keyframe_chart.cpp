@@ -95,12 +95,13 @@ WorldBounds encounter_bounds(const SimResult& result) {
   return box;
 }
 
-Viewport chart_viewport(const SimResult& result, const RectMm& area, const ChartStyle& style) {
-  if (const auto& v = result.scenario.view)
-    return Viewport::centred(area, v->center_x_m, v->center_y_m, v->width_m);
+Viewport chart_viewport(const SimResult& result, const RectMm& area, const ChartStyle& style,
+                        const std::optional<WorldBounds>& fit_bounds) {
+  const auto& v = result.scenario.view;
+  if (v && !fit_bounds) return Viewport::centred(area, v->center_x_m, v->center_y_m, v->width_m);
   // Room for the course rose (and its ψ labels) around a ship at the edge of the box; the rose
   // is capped by the scale the first fit gives, and a second fit leaves room for it.
-  const WorldBounds box = encounter_bounds(result);
+  const WorldBounds box = fit_bounds ? *fit_bounds : encounter_bounds(result);
   auto rose_room_mm = [&](const ChartStyle& st) {
     return std::max(style.margin_mm, st.rose_radius_mm + st.rose_band_mm + style.text_mm);
   };
@@ -123,10 +124,11 @@ namespace {
 
 void draw_panel(DisplayList& out, const RectMm& area, const std::optional<RectMm>& inset_box,
                 const SimResult& result, const KeyFrame& frame, const ChartStyle& style,
-                bool grid_labels, const TextMetrics& metrics, const std::string& prefix) {
+                bool grid_labels, const TextMetrics& metrics, const std::string& prefix,
+                const std::optional<WorldBounds>& fit_bounds = std::nullopt) {
   VOCHART_CHECK(frame.instant < result.instants.size(),
                 "key frame instant " + std::to_string(frame.instant) + " outside the run");
-  const Viewport view = chart_viewport(result, area, style);
+  const Viewport view = chart_viewport(result, area, style, fit_bounds);
   const ChartStyle chart_style = capped_to_scale(style, result, view);
   LabelPlacer labels(area.inflated(-0.5 * style.gap_mm), metrics);
   const FrameContext c{result,      frame,  result.instants[frame.instant],
@@ -146,7 +148,20 @@ void draw_panel(DisplayList& out, const RectMm& area, const std::optional<RectMm
   if (inset_box) draw_velocity_inset(c, *inset_box);
 }
 
+// The page of build_keyframe: the chart on the left, the sidebar (inset, data box, legend) right.
+constexpr double kPageEdgeMm = 3.0;
+constexpr double kSidebarMm = 90.0;
+
+RectMm keyframe_chart_area() {
+  const double edge = kPageEdgeMm;
+  return {edge, edge, kKeyFrameWidthMm - kSidebarMm - 3 * edge, kKeyFrameHeightMm - 2 * edge};
+}
+
 }  // namespace
+
+Viewport keyframe_viewport(const SimResult& result, const KeyFrameOptions& options) {
+  return chart_viewport(result, keyframe_chart_area(), options.style, options.fit_bounds);
+}
 
 void draw_keyframe_panel(DisplayList& out, const RectMm& area, const SimResult& result,
                          const KeyFrame& frame, const ChartStyle& style,
@@ -178,18 +193,18 @@ DisplayList build_keyframe(const SimResult& result, const KeyFrame& frame,
   out.height_mm = kKeyFrameHeightMm;
   out.background_token = style.page;
 
-  const double edge = 3.0;
-  const double sidebar_mm = 90.0;
-  const RectMm chart{edge, edge, out.width_mm - sidebar_mm - 3 * edge, out.height_mm - 2 * edge};
+  const double edge = kPageEdgeMm;
+  const double sidebar_mm = kSidebarMm;
+  const RectMm chart = keyframe_chart_area();
   const double side_x = chart.right_mm() + edge;
   const RectMm inset{side_x, edge, sidebar_mm, sidebar_mm};
-  draw_panel(out, chart, inset, result, frame, style, true, metrics, "");
+  draw_panel(out, chart, inset, result, frame, style, true, metrics, "", options.fit_bounds);
 
   const double line = 1.3 * style.text_mm;
   const double data_rows = 4.0 + 2.0 * static_cast<double>(result.scenario.targets.size());
   const RectMm data{side_x, inset.bottom_mm() + edge, sidebar_mm, data_rows * line + line * 0.6};
   {
-    const Viewport view = chart_viewport(result, chart, style);
+    const Viewport view = chart_viewport(result, chart, style, options.fit_bounds);
     LabelPlacer unused(data, metrics);
     const FrameContext c{result, frame, result.instants[frame.instant], style, view, metrics, out,
                          unused, ""};

@@ -61,6 +61,7 @@ void draw_targets(const FrameContext& c) {
     const std::string& token = danger ? st.danger : st.target;
     const double size = danger ? st.dangerous_target_mm : st.target_mm;
     const PointMm at = c.page(t.position_m);
+    if (!c.view.area().contains(at)) continue;  // off the chart (a replay following the own ship)
     const PointMm ahead = page_direction(t.course_deg);
     const std::string name = c.target_name(i);
     // COG/SOG vector, dashed, the same vector time as the own ship's.
@@ -140,6 +141,7 @@ void draw_labels(const FrameContext& c) {
   label("label:own", c.result.scenario.own_ship.name, own, st.own_ship_mm / 2 + st.gap_mm, st.own,
         true);
   for (std::size_t i = 0; i < c.now.targets.size(); ++i) {
+    if (!c.view.area().contains(c.page(c.now.targets[i].position_m))) continue;
     const bool danger = c.now.decision.targets[i].conflict;
     const bool hazard = c.result.scenario.targets[i].is_static;
     const double size = hazard ? st.hazard_mm : danger ? st.dangerous_target_mm : st.target_mm;

@@ -7,9 +7,11 @@
 
 #include "app.hpp"
 #include "progress.hpp"
+#include "vochart/anim/replay_view.hpp"
 #include "vochart/core/errors.hpp"
 #include "vochart/io/safe_write.hpp"
 #include "vochart/pipeline/animate.hpp"
+#include "vochart/pipeline/replay_player.hpp"
 #include "vochart/report/templates.hpp"
 
 namespace vochart::cli {
@@ -23,7 +25,8 @@ CLI::App* add_animate_subcommand(CLI::App& app, AnimateOptions& o) {
   cmd->add_option("--fps", o.fps, "Playback frames per second (default 10)")
       ->check(CLI::Range(1, 60));
   cmd->add_option("--every", o.every_s,
-                  "Simulated seconds per frame (default 5; key frames are always added)");
+                  "Simulated seconds per frame (default 5), a whole number of control periods; "
+                  "key frames are marks in the HTML player");
   cmd->add_option("--speed", o.speed,
                   "Simulated seconds per second of playback; sets --every to speed/fps");
   cmd->add_option("--format", o.formats,
@@ -36,6 +39,9 @@ CLI::App* add_animate_subcommand(CLI::App& app, AnimateOptions& o) {
   cmd->add_flag("--frames-beside", o.frames_beside,
                 "HTML: write frames/NNNN.png beside replay.html, not embedded");
   cmd->add_option("--palette", o.palette, "day, dusk, night or print (default: day)");
+  cmd->add_option("--view", o.view,
+                  "auto, fit (every ship over the whole run) or follow (centred on the own ship); "
+                  "default auto: fit unless that shrinks the safety circles below 1.5 mm");
   cmd->add_option("-j,--jobs", o.jobs, "Rendering threads (default: every core)")
       ->check(CLI::Range(1, 256));
   return cmd;
@@ -53,6 +59,7 @@ int run_animate(const AnimateOptions& o) {
   s.formats = pipeline::parse_replay_formats(o.formats);
   s.frames_beside = o.frames_beside;
   s.palette = o.palette;
+  s.view = anim::parse_replay_view(o.view, "--view");
   s.threads = o.jobs;
   pipeline::validate(s);
   if (!s.formats.note.empty()) std::cerr << "vochart: " << s.formats.note << "\n";
@@ -60,6 +67,7 @@ int run_animate(const AnimateOptions& o) {
   const bool terminal = stderr_is_terminal();
 
   const std::vector<pipeline::ScenarioInput> inputs = o.inputs.load();
+  pipeline::check_replay_spacing(inputs, s.every_s, o.speed ? "--speed/--fps" : "--every");
   const io::OutputLock lock(o.output_dir);
   for (const pipeline::ScenarioInput& input : inputs) {
     std::optional<Progress> bar;
@@ -70,8 +78,9 @@ int run_animate(const AnimateOptions& o) {
     }
     const pipeline::AnimateOutcome r = pipeline::animate_scenario(input, s, templates, progress);
     if (bar) bar->finish();
-    std::cout << fmt::format("{}: {} frames ({:g} s apart, {} fps, {:g}x) -> {}/{{{}}}\n", r.name,
-                             r.frames, s.every_s, s.fps, s.every_s * s.fps, r.folder.string(),
+    std::cout << fmt::format("{}: {} frames ({:g} s apart, {} fps, {:g}x, view {}) -> {}/{{{}}}\n",
+                             r.name, r.frames, s.every_s, s.fps, s.every_s * s.fps,
+                             anim::replay_view_name(r.view), r.folder.string(),
                              fmt::join(r.written, ","));
   }
   return kExitOk;

@@ -22,7 +22,8 @@ struct AnimateOptions {
   std::string player_size = "640x480";  ///< the HTML player's frames
   bool frames_beside = false;  ///< html: frames/NNNN.png beside replay.html instead of data URIs
   std::string palette = "day";
-  std::size_t jobs = 0;  ///< 0: every core
+  std::string view = "auto";  ///< auto, fit or follow
+  std::size_t jobs = 0;       ///< 0: every core
 };
 
 CLI::App* add_animate_subcommand(CLI::App& app, AnimateOptions& options);

@@ -7,6 +7,7 @@
 #include "app.hpp"
 #include "progress.hpp"
 #include "vochart/anim/frame_raster.hpp"
+#include "vochart/anim/replay_view.hpp"
 #include "vochart/chart/palette.hpp"
 #include "vochart/io/safe_write.hpp"
 #include "vochart/pipeline/runs.hpp"
@@ -28,6 +29,9 @@ void add_common_options(CLI::App* cmd, ReportOptions& o) {
       ->check(CLI::Range(0.1, 1e6));
   cmd->add_option("--player-size", o.player_size,
                   "Replay player frame size WxH in px (default 640x480)");
+  cmd->add_option("--player-view", o.player_view,
+                  "Replay player framing: auto, fit (the whole run) or follow (the own ship); "
+                  "default auto");
   cmd->add_flag(
       "--frames-beside", o.frames_beside,
       "Replay player frames as frames/NNNN.png beside index.html (relative links), not embedded");
@@ -41,15 +45,17 @@ pipeline::ReportSettings settings_of(const ReportOptions& o) {
   s.threads = o.jobs;
   s.junit_times = o.junit_times;
   const anim::FrameSize player_size = anim::parse_frame_size(o.player_size, "--player-size");
+  const anim::ReplayViewMode view = anim::parse_replay_view(o.player_view, "--player-view");
   if (o.replay) {
-    s.replay =
-        pipeline::PlayerSettings{o.player_every_s, 10, player_size, o.frames_beside, s.palette};
+    s.replay = pipeline::PlayerSettings{o.player_every_s, 10,        player_size,
+                                        o.frames_beside,  s.palette, view};
   }
   return s;
 }
 
 int batch(const std::vector<pipeline::ScenarioInput>& inputs, const ReportOptions& o) {
   const pipeline::ReportSettings settings = settings_of(o);
+  if (o.replay) pipeline::check_replay_spacing(inputs, o.player_every_s, "--player-every");
   const report::Templates templates = report::load_templates(o.templates);
   const io::OutputLock lock(o.output_dir);
   Progress progress(inputs.size(), stderr_is_terminal());
@@ -102,6 +108,7 @@ int run_report(const ReportOptions& o) {
   const pipeline::ReportSettings settings = settings_of(o);
   const report::Templates templates = report::load_templates(o.templates);
   const std::vector<pipeline::ScenarioInput> inputs = o.inputs.load();
+  if (o.replay) pipeline::check_replay_spacing(inputs, o.player_every_s, "--player-every");
   const io::OutputLock lock(o.output_dir);
   for (const pipeline::ScenarioInput& input : inputs) {
     const pipeline::ScenarioReport r = pipeline::report_scenario(input, settings, templates);

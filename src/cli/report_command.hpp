@@ -23,8 +23,9 @@ struct ReportOptions {
   bool replay = false;           ///< add the replay player (`report` turns it on)
   double player_every_s = 10.0;  ///< simulated seconds between player frames
   std::string player_size = "640x480";
-  bool frames_beside = false;  ///< player frames in frames/ beside index.html, not embedded
-  bool junit_times = false;    ///< batch: wall-clock times in junit.xml (otherwise deterministic)
+  std::string player_view = "auto";  ///< auto, fit or follow
+  bool frames_beside = false;        ///< player frames in frames/ beside index.html, not embedded
+  bool junit_times = false;  ///< batch: wall-clock times in junit.xml (otherwise deterministic)
 };
 
 CLI::App* add_report_subcommand(CLI::App& app, ReportOptions& options);

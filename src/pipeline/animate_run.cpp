@@ -79,8 +79,12 @@ AnimateOutcome animate_scenario(const ScenarioInput& input, const AnimateSetting
   const std::size_t threads = s.threads == 0 ? default_threads() : s.threads;
   const SimResult result = simulate(input.scenario);
   const std::vector<anim::ReplayFrame> frames = anim::frame_schedule(result, s.every_s);
-  AnimateOutcome out{
-      result.scenario.name, io::output_folder(s.output_dir, input.folder), frames.size(), {}};
+  const anim::ReplayView view = anim::plan_replay_view(result, s.view);
+  AnimateOutcome out{result.scenario.name,
+                     io::output_folder(s.output_dir, input.folder),
+                     frames.size(),
+                     view.mode,
+                     {}};
 
   if (s.formats.mp4 || s.formats.apng) {
     std::unique_ptr<anim::FfmpegWriter> video;
@@ -90,8 +94,8 @@ AnimateOutcome animate_scenario(const ScenarioInput& input, const AnimateSetting
     run_ordered<RenderedFrame>(
         frames.size(), threads,
         [&](std::size_t i, RenderedFrame& r) {
-          anim::render_frame_into(anim::build_replay_frame(result, frames[i]), palette, s.size,
-                                  r.video);
+          anim::render_frame_into(anim::build_replay_frame(result, frames[i], view), palette,
+                                  s.size, r.video);
           if (s.formats.apng) r.apng_data = image::png_image_data(r.video);
         },
         [&](std::size_t i, RenderedFrame& r) {
@@ -110,7 +114,9 @@ AnimateOutcome animate_scenario(const ScenarioInput& input, const AnimateSetting
     }
   }
   if (s.formats.html) {
-    const PlayerSettings player{s.every_s, s.fps, s.player_size, s.frames_beside, palette.name()};
+    // The decided mode, so that the player frames the run as the video does.
+    const PlayerSettings player{s.every_s,       s.fps,          s.player_size,
+                                s.frames_beside, palette.name(), view.mode};
     const report::Player built = build_player(result, player, out.folder, threads);
     io::write_file_atomic(
         out.folder / "replay.html",

@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "mustache.hpp"
 #include "vochart/core/check.hpp"
@@ -13,10 +15,25 @@ namespace vochart::report {
 
 namespace {
 
-std::string frame_label(const PlayerFrame& f) {
-  const std::string t = fmt::format("t = {:.1f} s", f.t_s);
-  return f.keyframe_label == '\0' ? t : fmt::format("({}) {}", f.keyframe_label, t);
+// A mark's label goes on the first row whose last label is at least this far before it (a
+// fraction of the timeline), so that key frames a few frames apart do not print over each other.
+constexpr double kMarkerRowSpacing = 0.06;
+
+// The row of each fraction (in time order, as the key frames are).
+std::vector<std::size_t> marker_rows(const std::vector<double>& fractions) {
+  std::vector<double> row_ends;
+  std::vector<std::size_t> rows;
+  for (const double f : fractions) {
+    std::size_t row = 0;
+    while (row < row_ends.size() && f - row_ends[row] < kMarkerRowSpacing) ++row;
+    if (row == row_ends.size()) row_ends.push_back(f);
+    row_ends[row] = f;
+    rows.push_back(row);
+  }
+  return rows;
 }
+
+std::string frame_label(const PlayerFrame& f) { return fmt::format("t = {:.1f} s", f.t_s); }
 
 }  // namespace
 
@@ -28,29 +45,50 @@ std::string render_player(const Player& player, const SimResult& result,
                           const Templates& templates) {
   VOCHART_CHECK(!player.frames.empty(), "a replay player needs at least one frame");
   nlohmann::json frames = nlohmann::json::array();
+  for (const PlayerFrame& f : player.frames) frames.push_back({{"t", f.t_s}, {"src", f.src}});
+  const std::size_t last = player.frames.size() - 1;
+  std::vector<double> fractions;
+  for (const PlayerMarker& m : player.markers) {
+    VOCHART_CHECK(m.frame <= last, fmt::format("key frame ({}) marks frame {} of a replay of {}",
+                                               m.label, m.frame, player.frames.size()));
+    fractions.push_back(last == 0 ? 0.0 : static_cast<double>(m.frame) / static_cast<double>(last));
+  }
+  const std::vector<std::size_t> rows = marker_rows(fractions);
+  nlohmann::json markers = nlohmann::json::array();
   Data keys{Data::type::list};
-  for (std::size_t i = 0; i < player.frames.size(); ++i) {
-    const PlayerFrame& f = player.frames[i];
-    nlohmann::json j{{"t", f.t_s}, {"src", f.src}};
-    if (f.keyframe_label != '\0') {
-      j["key"] = std::string(1, f.keyframe_label);
-      Data k;
-      k.set("index", std::to_string(i));
-      k.set("label", std::string(1, f.keyframe_label));
-      k.set("t_s", fmt::format("{:.1f}", f.t_s));
-      keys.push_back(k);
-    }
-    frames.push_back(std::move(j));
+  std::size_t row_count = 0;
+  std::string key_list;  // "(a), (b), (c) and (d)"
+  for (std::size_t i = 0; i < player.markers.size(); ++i) {
+    const PlayerMarker& m = player.markers[i];
+    markers.push_back({{"key", std::string(1, m.label)}, {"t", m.t_s}, {"frame", m.frame}});
+    Data k;
+    k.set("index", std::to_string(m.frame));
+    k.set("label", std::string(1, m.label));
+    k.set("t_s", fmt::format("{:.1f}", m.t_s));
+    k.set("frame_t_s", fmt::format("{:.1f}", player.frames[m.frame].t_s));
+    k.set("reason", m.reason);
+    k.set("fraction", fmt::format("{:.4f}", fractions[i]));
+    const double top_em = 1.2 + 1.9 * static_cast<double>(rows[i]);
+    k.set("top_em", fmt::format("{:.1f}", top_em));
+    k.set("tick_em", fmt::format("{:.1f}", top_em - 0.9));
+    keys.push_back(k);
+    key_list += (i == 0                           ? ""
+                 : i + 1 == player.markers.size() ? " and "
+                                                  : ", ") +
+                fmt::format("({})", m.label);
+    row_count = std::max(row_count, rows[i] + 1);
   }
   nlohmann::json events = nlohmann::json::array();
   for (const TimelineEntry& e : timeline(result))
     events.push_back({{"t", e.t_s}, {"kind", e.kind}, {"text", e.text}});
-  const nlohmann::json json{
-      {"fps", player.fps}, {"frames", std::move(frames)}, {"events", std::move(events)}};
+  const nlohmann::json json{{"fps", player.fps},
+                            {"frames", std::move(frames)},
+                            {"markers", std::move(markers)},
+                            {"events", std::move(events)}};
 
   Data data;
   data.set("count", std::to_string(player.frames.size()));
-  data.set("last_index", std::to_string(player.frames.size() - 1));
+  data.set("last_index", std::to_string(last));
   data.set("fps", std::to_string(player.fps));
   data.set("every_s", fmt::format("{:g}", player.every_s));
   data.set("speed", fmt::format("{:g}", player.every_s * player.fps));
@@ -60,6 +98,9 @@ std::string render_player(const Player& player, const SimResult& result,
   data.set("first_time", fmt::format("{:.1f}", player.frames.front().t_s));
   data.set("first_label", frame_label(player.frames.front()));
   data.set("keys", keys);
+  data.set("has_keys", !player.markers.empty());
+  data.set("key_list", key_list);
+  data.set("timeline_em", fmt::format("{:.1f}", 1.2 + 1.9 * static_cast<double>(row_count)));
   data.set("json", json_for_script(json.dump()));
   return render_template(templates.player, data, "player.html.mustache");
 }

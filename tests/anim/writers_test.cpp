@@ -28,10 +28,11 @@ namespace {
 std::vector<image::Raster> some_frames(std::size_t n, anim::FrameSize size) {
   const SimResult& r = paper_run(2);
   const auto frames = anim::frame_schedule(r, 60.0);
+  const anim::ReplayView view = anim::plan_replay_view(r, anim::ReplayViewMode::Auto);
   std::vector<image::Raster> out;
   for (std::size_t i = 0; i < n; ++i) {
-    out.push_back(
-        anim::render_frame(anim::build_replay_frame(r, frames[i]), chart::palette("day"), size));
+    out.push_back(anim::render_frame(anim::build_replay_frame(r, frames[i], view),
+                                     chart::palette("day"), size));
   }
   return out;
 }

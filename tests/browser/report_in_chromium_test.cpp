@@ -106,18 +106,19 @@ TEST_CASE("the report's replay player steps to a frame and shows its time", "[br
   const vochart::SimResult run =
       vochart::simulate(vochart::io::load_scenario_file(scenario_path("tian2015-scenario2.yaml")));
   const auto frames = vochart::anim::frame_schedule(run, 10.0);
-  const vochart::KeyFrame& b = run.keyframes.at(1);
-  const auto frame_b =
-      std::find_if(frames.begin(), frames.end(),
-                   [&](const vochart::anim::ReplayFrame& f) { return f.instant == b.instant; });
-  REQUIRE(frame_b != frames.end());
-  const auto at_b = static_cast<std::size_t>(frame_b - frames.begin());
-  char expected_b[64];
-  std::snprintf(expected_b, sizeof expected_b, "(b) t = %.1f s", b.t_s);
+  const auto markers = vochart::anim::replay_markers(run, frames);
+  const vochart::anim::ReplayMarker& b = markers.at(1);
+  const std::size_t at_b = b.frame;
+  // The frame nearest (b) shows its own time and names the key frame it stands for.
+  char expected_b[96];
+  std::snprintf(expected_b, sizeof expected_b,
+                "t = %.1f s</span>\n<span id=\"player-key\" class=\"muted\">key frame (b) at "
+                "%.1f s",
+                frames[at_b].t_s, b.t_s);
   const std::size_t plain = at_b + 1;
-  REQUIRE(frames.at(plain).keyframe_label == '\0');
-  char expected_plain[64];
-  std::snprintf(expected_plain, sizeof expected_plain, "t = %.1f s", frames[plain].t_s);
+  char expected_plain[96];
+  std::snprintf(expected_plain, sizeof expected_plain,
+                "t = %.1f s</span>\n<span id=\"player-key\" class=\"muted\">", frames[plain].t_s);
 
   for (const auto& [index, text] :
        {std::pair{at_b, std::string(expected_b)}, std::pair{plain, std::string(expected_plain)}}) {

@@ -1,6 +1,7 @@
 // `vochart animate` as a user runs it: files, frame counts, option errors.
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -44,13 +45,11 @@ TEST_CASE("animate writes a video, an animated PNG and a player with one frame p
                   dir);
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  const long counted = number_before(r.out, " frames (30 s apart, 5 fps, 150x)");
+  const long counted = number_before(r.out, " frames (30 s apart, 5 fps, 150x, view fit)");
   REQUIRE(counted > 0);
   const auto frames = static_cast<std::size_t>(counted);
-  // Scenario 1 runs 900 s: 31 grid frames from 0 to 900 s, plus key frames off the 30 s grid (at
-  // most 4).
-  CHECK(frames >= 31);
-  CHECK(frames <= 35);
+  // Scenario 1 runs 900 s: frames at 0, 30, ..., 900 s and no others (key frames are marks).
+  CHECK(frames == 31);
 
   const fs::path out = dir / "out/tian2015-scenario1";
   CHECK(apng_frames(slurp(out / "replay.png")) == frames);
@@ -86,7 +85,8 @@ TEST_CASE("animate refuses bad options with one error line and exit code 2", "[c
   const std::string scenario = scenario_path("tian2015-scenario1.yaml");
   for (const char* bad :
        {"--size 12x10", "--size wide", "--fps 0", "--format gif", "--format webp", "--format mov",
-        "--every 0", "--every 5 --speed 50", "--palette sepia", "--player-size 1x1"}) {
+        "--every 0", "--every 5 --speed 50", "--palette sepia", "--player-size 1x1", "--view zoom",
+        "--every 0.15", "--speed 1 --fps 3"}) {
     INFO(bad);
     const Run r = run_vochart("animate " + scenario + " " + std::string(bad) + " -o out", dir);
     CHECK(r.exit_code == 2);
@@ -96,6 +96,54 @@ TEST_CASE("animate refuses bad options with one error line and exit code 2", "[c
   }
   const Run webp = run_vochart("animate " + scenario + " --format webp", dir);
   CHECK(webp.err.find("apng") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("the replay player's frames are evenly spaced and its marks seek to the key frames",
+          "[cli][animate]") {
+  const fs::path dir = fresh_dir("animate-marks");
+  for (const char* scenario : {"tian2015-scenario2.yaml", "imazu/imazu-22.yaml"}) {
+    INFO(scenario);
+    fs::remove_all(dir / "out");
+    REQUIRE(run_vochart("simulate " + scenario_path(scenario) + " -o out", dir).exit_code == 0);
+    const Run r = run_vochart("animate " + scenario_path(scenario) +
+                                  " --format html --every 20 --player-size 160x120 -o out",
+                              dir);
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    fs::path folder;
+    for (const auto& e : fs::directory_iterator(dir / "out")) folder = e.path();
+    const auto summary = nlohmann::json::parse(slurp(folder / "summary.json"));
+    const std::string html = slurp(folder / "replay.html");
+    const std::string open = "id=\"player-data\">";
+    const auto at = html.find(open);
+    REQUIRE(at != std::string::npos);
+    const auto data = nlohmann::json::parse(
+        html.substr(at + open.size(), html.find("</script>", at) - at - open.size()));
+    const auto& frames = data["frames"];
+    REQUIRE(frames.size() > 10);
+    for (std::size_t k = 0; k < frames.size(); ++k)
+      CHECK(frames[k]["t"].get<double>() == Approx(20.0 * static_cast<double>(k)).margin(1e-6));
+    const auto& keys = summary["keyframes"];
+    REQUIRE(keys.size() >= 2);
+    REQUIRE(data["markers"].size() == keys.size());
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      const auto& m = data["markers"][i];
+      const std::string label = keys[i]["label"];
+      INFO("key frame " << label);
+      CHECK(m["key"] == label);
+      const auto frame = m["frame"].get<std::size_t>();
+      REQUIRE(frame < frames.size());
+      const double key_t = keys[i]["t_s"].get<double>();
+      for (const auto& f : frames) {
+        CHECK(std::abs(frames[frame]["t"].get<double>() - key_t) <=
+              std::abs(f["t"].get<double>() - key_t) + 1e-6);
+      }
+      // The page's button for it seeks to that frame.
+      CHECK(html.find("class=\"player-key\" data-frame=\"" + std::to_string(frame) +
+                      "\" data-key=\"" + label + "\"") != std::string::npos);
+    }
+  }
   fs::remove_all(dir);
 }
 

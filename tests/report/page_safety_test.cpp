@@ -45,7 +45,8 @@ bool xmllint_accepts(const std::string& xml) {
 
 report::Player small_player(const SimResult& r) {
   report::Player p;
-  p.frames = {{0.0, 'a', "data:image/png;base64,AAAA"}, {10.0, '\0', "data:image/png;base64,AAAA"}};
+  p.frames = {{0.0, "data:image/png;base64,AAAA"}, {10.0, "data:image/png;base64,AAAA"}};
+  p.markers = {{'a', 0.0, 0, "start"}};
   p.width_px = 64;
   p.height_px = 48;
   (void)r;

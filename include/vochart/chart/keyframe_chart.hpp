@@ -2,6 +2,7 @@
 // Key-frame charts (the paper's Fig. 1, 2, 4, 5 drawn the way an ECDIS shows them): from a run and
 // one of its instants, a display list in page millimetres. No backend needed.
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -16,6 +17,9 @@ namespace vochart::chart {
 struct KeyFrameOptions {
   ChartStyle style;                      ///< display sizes; panels scale them
   const TextMetrics* metrics = nullptr;  ///< null: DejaVu Sans estimate
+  /// The world box the chart fits instead of the encounter and the scenario's `view` block
+  /// (replays frame each instant so, docs/chart-conventions.md "Replays").
+  std::optional<WorldBounds> fit_bounds;
 };
 
 /// What a panel shows besides the chart.
@@ -38,9 +42,10 @@ inline constexpr double kOwnShipFloor = 0.5;
 /// share one viewport fitted to the encounter and tracks outside it are clipped.
 WorldBounds encounter_bounds(const SimResult& result);
 
-/// The viewport of a chart area: the scenario's `view` block when it has one, else the fitted
-/// encounter with the style's margin.
-Viewport chart_viewport(const SimResult& result, const RectMm& area, const ChartStyle& style);
+/// The viewport of a chart area: `fit_bounds` fitted when given, else the scenario's `view` block
+/// when it has one, else the fitted encounter; fits leave room for the course rose.
+Viewport chart_viewport(const SimResult& result, const RectMm& area, const ChartStyle& style,
+                        const std::optional<WorldBounds>& fit_bounds = std::nullopt);
 
 /// The style a chart of `view` draws with: the rose and the own-ship symbol capped relative to the
 /// chart scale (kRoseRadiusPerR, kOwnShipPerR) so that they hide no target.
@@ -50,6 +55,9 @@ ChartStyle capped_to_scale(const ChartStyle& style, const SimResult& result, con
 /// left and, on the right, the velocity-space inset, the data box and the legend.
 DisplayList build_keyframe(const SimResult& result, const KeyFrame& frame,
                            const KeyFrameOptions& options = {});
+
+/// The viewport of the chart of build_keyframe's page (the area left of the sidebar).
+Viewport keyframe_viewport(const SimResult& result, const KeyFrameOptions& options = {});
 
 /// One key frame's chart drawn into `area` of `out` with an already scaled style (the composite's
 /// panels). Role names get the prefix `role_prefix` (e.g. "a/").

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "vochart/anim/frame_raster.hpp"
+#include "vochart/anim/replay_view.hpp"
 #include "vochart/pipeline/inputs.hpp"
 #include "vochart/pipeline/progress.hpp"
 #include "vochart/report/templates.hpp"
@@ -36,7 +37,8 @@ struct AnimateSettings {
   anim::FrameSize player_size{640, 480};  ///< the HTML player's frames
   bool frames_beside = false;             ///< html: frames/NNNN.png beside the page
   std::string palette = "day";
-  std::size_t threads = 0;  ///< 0: every core
+  anim::ReplayViewMode view = anim::ReplayViewMode::Auto;  ///< fit the whole run or follow
+  std::size_t threads = 0;                                 ///< 0: every core
 };
 
 /// InputError unless the settings can work (spacing, even MP4 sizes), before anything runs.
@@ -46,7 +48,8 @@ struct AnimateOutcome {
   std::string name;
   std::filesystem::path folder;
   std::size_t frames = 0;
-  std::vector<std::string> written;  ///< file names, e.g. replay.mp4
+  anim::ReplayViewMode view = anim::ReplayViewMode::Fit;  ///< as decided for the run (not Auto)
+  std::vector<std::string> written;                       ///< file names, e.g. replay.mp4
 };
 
 /// Simulates once and writes output_dir/<name>/replay.{mp4,png,html} as asked; `progress`
