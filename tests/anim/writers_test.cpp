@@ -193,3 +193,30 @@ TEST_CASE("MP4 without ffmpeg on PATH is an input error that names the fallbacks
   }
   setenv("PATH", saved.c_str(), 1);
 }
+
+TEST_CASE("the same replay frames make byte-identical animated PNG and MP4 files",
+          "[anim][apng][mp4]") {
+  const anim::FrameSize size{160, 120};
+  auto apng = [&] {
+    anim::ApngWriter writer(size, 10);
+    for (const auto& r : some_frames(3, size)) writer.add_frame(image::png_image_data(r));
+    return writer.bytes();
+  };
+  CHECK(apng() == apng());
+  if (!anim::ffmpeg_available()) {
+    WARN("ffmpeg is not installed: MP4 check skipped");
+    return;
+  }
+  const fs::path dir = vochart::test::temp_path("test-anim-same-mp4");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const char* name : {"a.mp4", "b.mp4"}) {
+    anim::FfmpegWriter video(dir / name, size, 10);
+    for (const auto& r : some_frames(3, size)) video.write(r);
+    video.finish();
+  }
+  CHECK(run_output("cat '" + (dir / "a.mp4").string() + "'") ==
+        run_output("cat '" + (dir / "b.mp4").string() + "'"));
+  CHECK(fs::file_size(dir / "a.mp4") > 0);
+  fs::remove_all(dir);
+}

@@ -134,10 +134,10 @@ TEST_CASE("the replay player's frames are evenly spaced and its marks seek to th
       CHECK(m["key"] == label);
       const auto frame = m["frame"].get<std::size_t>();
       REQUIRE(frame < frames.size());
-      const double key_t = keys[i]["t_s"].get<double>();
+      const double key_time_s = keys[i]["t_s"].get<double>();
       for (const auto& f : frames) {
-        CHECK(std::abs(frames[frame]["t"].get<double>() - key_t) <=
-              std::abs(f["t"].get<double>() - key_t) + 1e-6);
+        CHECK(std::abs(frames[frame]["t"].get<double>() - key_time_s) <=
+              std::abs(f["t"].get<double>() - key_time_s) + 1e-6);
       }
       // The page's button for it seeks to that frame.
       CHECK(html.find("class=\"player-key\" data-frame=\"" + std::to_string(frame) +

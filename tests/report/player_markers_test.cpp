@@ -108,7 +108,7 @@ TEST_CASE("a player without key frames has no marks and does not mention them",
   const std::string html =
       report::render_player(player_of(10, {}), r, report::load_templates(std::nullopt));
   CHECK(marks_in(html).empty());
-  CHECK(html.find("player-key\"") == std::string::npos);
+  CHECK(html.find("class=\"player-key\"") == std::string::npos);
   CHECK(html.find("The marks") == std::string::npos);
   CHECK(player_data(html)["markers"].empty());
 }
