@@ -28,10 +28,11 @@ namespace {
 std::vector<image::Raster> some_frames(std::size_t n, anim::FrameSize size) {
   const SimResult& r = paper_run(2);
   const auto frames = anim::frame_schedule(r, 60.0);
+  const anim::ReplayView view = anim::plan_replay_view(r, anim::ReplayViewMode::Auto);
   std::vector<image::Raster> out;
   for (std::size_t i = 0; i < n; ++i) {
-    out.push_back(
-        anim::render_frame(anim::build_replay_frame(r, frames[i]), chart::palette("day"), size));
+    out.push_back(anim::render_frame(anim::build_replay_frame(r, frames[i], view),
+                                     chart::palette("day"), size));
   }
   return out;
 }
@@ -191,4 +192,31 @@ TEST_CASE("MP4 without ffmpeg on PATH is an input error that names the fallbacks
     CHECK(std::string(e.what()).find("apng") != std::string::npos);
   }
   setenv("PATH", saved.c_str(), 1);
+}
+
+TEST_CASE("the same replay frames make byte-identical animated PNG and MP4 files",
+          "[anim][apng][mp4]") {
+  const anim::FrameSize size{160, 120};
+  auto apng = [&] {
+    anim::ApngWriter writer(size, 10);
+    for (const auto& r : some_frames(3, size)) writer.add_frame(image::png_image_data(r));
+    return writer.bytes();
+  };
+  CHECK(apng() == apng());
+  if (!anim::ffmpeg_available()) {
+    WARN("ffmpeg is not installed: MP4 check skipped");
+    return;
+  }
+  const fs::path dir = vochart::test::temp_path("test-anim-same-mp4");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const char* name : {"a.mp4", "b.mp4"}) {
+    anim::FfmpegWriter video(dir / name, size, 10);
+    for (const auto& r : some_frames(3, size)) video.write(r);
+    video.finish();
+  }
+  CHECK(run_output("cat '" + (dir / "a.mp4").string() + "'") ==
+        run_output("cat '" + (dir / "b.mp4").string() + "'"));
+  CHECK(fs::file_size(dir / "a.mp4") > 0);
+  fs::remove_all(dir);
 }

@@ -147,12 +147,9 @@ TEST_CASE("the report's replay player steps to a frame and shows its time", "[br
   const vochart::SimResult run =
       vochart::simulate(vochart::io::load_scenario_file(scenario_path("tian2015-scenario2.yaml")));
   const auto frames = vochart::anim::frame_schedule(run, 10.0);
-  const vochart::KeyFrame& b = run.keyframes.at(1);
-  const auto frame_b =
-      std::find_if(frames.begin(), frames.end(),
-                   [&](const vochart::anim::ReplayFrame& f) { return f.instant == b.instant; });
-  REQUIRE(frame_b != frames.end());
-  const auto at_b = static_cast<std::size_t>(frame_b - frames.begin());
+  const auto markers = vochart::anim::replay_markers(run, frames);
+  const vochart::anim::ReplayMarker& b = markers.at(1);
+  const std::size_t at_b = b.frame;
   // The page's time format (docs/reports.md), no-break spaces as Chromium serialises them.
   const auto shown = [](const std::string& label) {
     std::string text = vochart::report::bind_units(label);
@@ -160,10 +157,13 @@ TEST_CASE("the report's replay player steps to a frame and shows its time", "[br
       text.replace(at, 2, "&nbsp;");
     return text;
   };
-  const std::string expected_b = shown("(b) t = " + vochart::report::time_text(b.t_s));
+  // The frame nearest (b) shows its own time and names the key frame it stands for.
+  const std::string expected_b = shown("t = " + vochart::report::time_text(frames[at_b].t_s)) +
+                                 "</span>\n<span id=\"player-key\" class=\"muted\">" +
+                                 shown("key frame (b) at " + vochart::report::time_text(b.t_s));
   const std::size_t plain = at_b + 1;
-  REQUIRE(frames.at(plain).keyframe_label == '\0');
-  const std::string expected_plain = shown("t = " + vochart::report::time_text(frames[plain].t_s));
+  const std::string expected_plain = shown("t = " + vochart::report::time_text(frames[plain].t_s)) +
+                                     "</span>\n<span id=\"player-key\" class=\"muted\">";
 
   for (const auto& [index, text] :
        {std::pair{at_b, expected_b}, std::pair{plain, expected_plain}}) {
