@@ -207,8 +207,10 @@ void ColregPolicy::assess_all(double t_s, const OwnView& own, std::span<const Ta
       // collision is judged (not the paper's action range: the rules may leave few courses
       // free, so hazards are seen as early as ships).
       a.considered = a.range_m <= colreg_.risk_range_m;
+      if (!a.considered) a.ignored = Ignored::BeyondActionRange;
     } else {
       a.considered = binding_encounter(i);
+      if (!a.considered) a.ignored = Ignored::StandOn;
     }
     if (a.considered) {
       const BindingRule rule = tv.is_static ? BindingRule::Safety : rule_of(type);
@@ -373,6 +375,7 @@ Decision ColregPolicy::decide(double t_s, const OwnView& own, std::span<const Ta
   }
   Decision d;
   d.course_deg = wrap_360(own.course_deg);
+  d.action_range_m = colreg_.risk_range_m;  // hazards and ships in no encounter are seen within it
   follower_.update(own.position_m);
   const double route_course = follower_.los_course_deg(settings_.route_lookahead_m);
   assess_all(t_s, own, targets, d);

@@ -117,6 +117,7 @@ Decision decide(const AvoidanceSettings& settings, const OwnView& own,
   Decision decision;
   decision.course_deg = wrap_360(own.course_deg);
   decision.reference_course_deg = wrap_360(own.reference_course_deg);
+  decision.action_range_m = settings.action_range_m;
   ObstacleOptions options;
   if (settings.tcpa_horizon_s) options.time_horizon_s = *settings.tcpa_horizon_s;
   const Eigen::Vector2d own_velocity = velocity_vector(own.speed_mps, own.course_deg);
@@ -126,6 +127,7 @@ Decision decide(const AvoidanceSettings& settings, const OwnView& own,
     TargetAssessment a =
         decision_detail::assess(target, own, own_velocity, target.radius_m, options);
     a.considered = !settings.action_range_m || a.range_m <= *settings.action_range_m;
+    if (!a.considered) a.ignored = Ignored::BeyondActionRange;
     if (a.considered) {
       forbidden_arcs.insert(forbidden_arcs.end(), a.colliding.arcs().begin(),
                             a.colliding.arcs().end());

@@ -87,10 +87,23 @@ TEST_CASE("the colreg policy stands on for a crosser from port until Rule 17(a)(
   Eigen::Vector2d own(0.0, 0.0);
   std::optional<double> first_act_s;
   double tcpa_at_act = 0.0, range_at_act = 0.0;
+  std::size_t stood_on = 0, beyond = 0;
   for (int k = 0; k <= 1400 * 10 && !first_act_s; ++k) {
     const double t = k * 0.1;
     const std::vector<TargetView> targets{target};
     const Decision d = policy->decide(t, own_at(own, 0.0), targets);
+    // Ignored first as too far for a risk of collision, then because the own ship stands on.
+    if (!d.targets[0].considered) {
+      const Ignored why = d.targets[0].ignored;
+      if (why == Ignored::BeyondActionRange) {
+        CHECK(stood_on == 0);
+        CHECK(d.targets[0].range_m > colreg.risk_range_m);
+        ++beyond;
+      } else {
+        CHECK(why == Ignored::StandOn);
+        ++stood_on;
+      }
+    }
     if (d.acting) {
       first_act_s = t;
       tcpa_at_act = d.targets[0].cpa.tcpa_s;
@@ -102,6 +115,8 @@ TEST_CASE("the colreg policy stands on for a crosser from port until Rule 17(a)(
     target.position_m += target.velocity_mps * 0.1;
   }
   REQUIRE(first_act_s.has_value());
+  CHECK(beyond > 0);
+  CHECK(stood_on > 0);
   CHECK((tcpa_at_act <= colreg.stand_on_action_tcpa_s + 0.2 ||
          range_at_act <= colreg.stand_on_action_range_m + 2.0));
   CHECK(tcpa_at_act >= colreg.stand_on_action_tcpa_s - 1.0);  // not a moment earlier

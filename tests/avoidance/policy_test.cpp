@@ -139,6 +139,12 @@ TEST_CASE("targets beyond the action range are assessed but never acted for",
   CHECK(d_near.acts_for(0));
   CHECK(d_far.targets[0].conflict);
   CHECK_FALSE(d_far.targets[0].considered);
+  // The record says why, and the range it was measured against (the chart's range ring).
+  CHECK(d_far.targets[0].ignored == Ignored::BeyondActionRange);
+  CHECK(d_near.targets[0].ignored == Ignored::No);
+  REQUIRE(d_far.action_range_m.has_value());
+  CHECK(*d_far.action_range_m == 3000.0);
+  CHECK_FALSE(decide(AvoidanceSettings{}, own, far).action_range_m.has_value());
   CHECK(d_far.reason == DecisionReason::Free);
   CHECK(d_far.acting_for.empty());
 }

@@ -65,13 +65,21 @@ struct TargetView {
   bool is_static = false;   ///< a hazard, not a vessel
 };
 
+/// Why a decision leaves a target out of the forbidden set (charts draw it as ignored).
+enum class Ignored : unsigned char {
+  No,                 ///< considered: its colliding courses are forbidden
+  BeyondActionRange,  ///< farther than Decision::action_range_m
+  StandOn,            ///< colreg policy: a stand-on encounter before Rule 17(a)(ii) lets it act
+};
+
 /// What one target contributes to a decision.
 struct TargetAssessment {
   /// Colliding courses (truncated when a horizon is set) for the radius the policy planned with:
   /// R, or R·(1 + clearance_buffer) for the colreg policy; inside_radius and the cone's half
   /// angle refer to the same radius.
   CourseSet colliding;
-  bool considered = true;      ///< within the action range, so part of the forbidden set
+  bool considered = true;  ///< part of the forbidden set (ignored == Ignored::No)
+  Ignored ignored = Ignored::No;
   bool conflict = false;       ///< the current course lies in `colliding`
   bool inside_radius = false;  ///< range ≤ R: a violation; the policy opens the range
   bool coincident = false;     ///< the target is at the own position
@@ -116,6 +124,8 @@ struct Decision {
   double reference_course_deg = 0.0;  ///< ψd is the admissible course nearest this one
   double demanded_course_deg = 0.0;   ///< ψd
   CourseSet forbidden;                ///< ψc, the union over considered targets, no margin
+  /// Targets farther than this are ignored (Ignored::BeyondActionRange); none: every range is seen.
+  std::optional<double> action_range_m;
   CourseSet admissible;           ///< ψa, closure of the complement of ψc widened by the margin
   bool admissible_empty = false;  ///< no course kept the margin: ψd maximises the least DCPA
   std::vector<TargetAssessment> targets;
