@@ -41,11 +41,12 @@ void draw_hazards_and_circles(const FrameContext& c) {
     const TargetState& t = c.now.targets[i];
     const PointMm at = c.page(t.position_m);
     const double r_mm = c.result.scenario.targets[i].radius_m * c.view.mm_per_m();
-    const bool danger = c.now.decision.targets[i].conflict || is_static(c, i);
+    const bool danger = c.threat(i) || is_static(c, i);
     add_circle(c, Layer::Hazards, "safety-circle:" + c.target_name(i), at, r_mm,
                stroke(danger ? st.danger : st.circle, st.thin_mm, st.dash_mm), std::nullopt);
     if (is_static(c, i)) {
       // A static target is a hazard: a danger highlight, DNGHL at transparency 3 with an outline.
+      if (!c.on_chart(at)) continue;  // off the chart: its circle's arc only
       c.add(Layer::Hazards, "hazard-area:" + c.target_name(i),
             Arc{at, r_mm, 0.0, 360.0, false, std::nullopt, fill(st.danger, 3)});
       c.add(Layer::Hazards, "hazard:" + c.target_name(i),
@@ -53,6 +54,30 @@ void draw_hazards_and_circles(const FrameContext& c) {
                    fill(st.danger, 1)});
     }
   }
+}
+
+void draw_action_range(const FrameContext& c) {
+  const std::optional<double>& range_m = c.now.decision.action_range_m;
+  if (!range_m) return;
+  const ChartStyle& st = c.style;
+  // S-52 range rings: thin and dashed, in a neutral colour under the ships (longer dashes than a
+  // safety circle's, so the two read apart).
+  std::vector<double> dash = st.dash_mm;
+  for (double& d : dash) d *= 2.0;
+  add_circle(c, Layer::Hazards, "action-range", c.page(c.own_position()),
+             *range_m * c.view.mm_per_m(), stroke(st.neutral, st.thin_mm, dash), std::nullopt);
+}
+
+std::string ignored_note(const TargetAssessment& a) {
+  switch (a.ignored) {
+    case Ignored::No:
+      return {};
+    case Ignored::BeyondActionRange:
+      return "ignored: beyond action range";
+    case Ignored::StandOn:
+      return "ignored: standing on";
+  }
+  return {};
 }
 
 void draw_collision_cones(const FrameContext& c) {
@@ -76,15 +101,19 @@ void draw_collision_cones(const FrameContext& c) {
                                        axis_deg + 90.0 + alpha_deg, 180.0 - 2.0 * alpha_deg, 3.0)) {
       cone.push_back(q);
     }
-    const bool hot = a.conflict;
+    const bool hot = c.threat(i);
     const std::string& token = hot ? st.danger : st.neutral;
-    auto clipped = clip_polygon(cone, c.view.area());
-    if (!clipped.empty()) {
+    if (c.ignored(i)) {
+      // Ignored by the decision (beyond the action range, standing on): an outline, no fill, so
+      // that a target the own ship does not act on never reads as a conflict.
+      cone.push_back(own_page);
+      c.add_clipped(Layer::Cones, "cone:" + c.target_name(i), cone,
+                    stroke(st.neutral, st.thin_mm, st.dot_mm));
+    } else if (auto clipped = clip_polygon(cone, c.view.area()); !clipped.empty()) {
       c.add(Layer::Cones, "cone:" + c.target_name(i),
             Path{std::move(clipped), true, std::nullopt, fill(token, hot ? 2 : 3)});
     }
-    // The edge lines l(2i−1), l(2i+1), a little past the tangent points; dotted when the policy
-    // ignores the target (beyond the action range).
+    // The edge lines l(2i−1), l(2i+1), a little past the tangent points; dotted when ignored.
     const StrokeStyle edge = stroke(token, hot ? st.medium_mm : st.thin_mm,
                                     a.considered ? std::vector<double>{} : st.dot_mm);
     c.add_clipped(

@@ -1,4 +1,4 @@
-// The data box (time, own COG/SOG, ψd, per target BRG, RNG, CPA, TCPA) and the legend.
+// The data box (time, own COG/SOG, ψd, per target BRG, RNG, CPA, TCPA and why it is ignored).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -11,8 +11,6 @@
 
 namespace vochart::chart::detail {
 
-namespace {
-
 void panel(DisplayList& out, const std::string& role, const RectMm& box, const ChartStyle& st) {
   out.add(Layer::Furniture, role,
           Path{{{box.x_mm, box.y_mm},
@@ -24,7 +22,7 @@ void panel(DisplayList& out, const std::string& role, const RectMm& box, const C
                fill(st.page)});
 }
 
-Text make_text(const ChartStyle& st, std::string s, PointMm at, Anchor align, bool bold = false) {
+Text make_text(const ChartStyle& st, std::string s, PointMm at, Anchor align, bool bold) {
   Text t;
   t.text = std::move(s);
   t.anchor = at;
@@ -35,10 +33,14 @@ Text make_text(const ChartStyle& st, std::string s, PointMm at, Anchor align, bo
   return t;
 }
 
+namespace {
+
 std::string format_tcpa(const ClosestApproach& cpa) {
   if (!cpa.defined) return "—";
   const double minutes = cpa.tcpa_s / 60.0;
-  return fmt::format("{}{:.1f} min", minutes < -0.05 ? "−" : "", std::abs(minutes));
+  // Whole minutes from 10 on, so that the value keeps clear of its label in the column.
+  const int decimals = std::abs(minutes) >= 9.95 ? 0 : 1;
+  return fmt::format("{}{:.{}f} min", minutes < -0.05 ? "−" : "", std::abs(minutes), decimals);
 }
 
 }  // namespace
@@ -51,8 +53,13 @@ void draw_data_box(const FrameContext& c, const RectMm& box) {
   const double s = st.text_mm / ChartStyle{}.text_mm;
   const double x0 = box.x_mm + pad;
   // Columns: name, then two label–value pairs with values right-aligned and a clear gap between.
-  const double name_w = 11.0 * s;
-  const double pair_gap = 4.0 * s;
+  // The name column as wide as the longest name (own ship's and targets', bold), at least 9 mm.
+  double name_w = 9.0 * s;
+  name_w = std::max(name_w, c.metrics.width_mm(c.result.scenario.own_ship.name, st.text_mm, true));
+  for (const TargetSpec& t : c.result.scenario.targets)
+    name_w = std::max(name_w, c.metrics.width_mm(t.name, st.text_mm, true));
+  name_w += 1.5 * s;
+  const double pair_gap = 2.5 * s;
   const double pair_w = (box.width_mm - 2 * pad - name_w - pair_gap) / 2;
   const double x_a = x0 + name_w, x_a_end = x_a + pair_w;
   const double x_b = x_a_end + pair_gap, x_b_end = box.right_mm() - pad;
@@ -100,189 +107,27 @@ void draw_data_box(const FrameContext& c, const RectMm& box) {
   y += 0.3 * line;
   for (std::size_t i = 0; i < dec.targets.size(); ++i) {
     const TargetAssessment& a = dec.targets[i];
-    const std::string token = a.conflict                               ? st.danger
-                              : c.result.scenario.targets[i].is_static ? st.danger
-                                                                       : st.target;
+    const bool red = c.threat(i) || c.result.scenario.targets[i].is_static;
+    const std::string token = red ? st.danger : st.target;
     const std::string role = "data:" + c.target_name(i);
     row(role, c.target_name(i), token, true, "BRG", format_course(a.bearing_deg), "RNG",
         format_nm(a.range_m));
     row(role + ":cpa", "", token, false, "CPA", format_nm(a.cpa.dcpa_m), "TCPA",
         format_tcpa(a.cpa));
+    // Why the decision leaves it out, as the policy recorded it.
+    if (const std::string note = ignored_note(a); !note.empty()) {
+      Text t = make_text(st, note, {x_a, y}, Anchor::BottomLeft);
+      t.token = st.text_secondary;
+      c.out.add(Layer::Text, role + ":ignored", t);
+      y += line;
+    }
   }
 }
 
-namespace {
-
-enum class Sample {
-  OwnShip,
-  Target,
-  Dangerous,
-  Hazard,
-  Circle,
-  ConeHot,
-  ConeCold,
-  Forbidden,
-  Admissible,
-  Marks,
-  Track
-};
-
-struct Entry {
-  Sample sample;
-  std::string text;
-};
-
-std::vector<Entry> legend_entries(const ChartStyle& st, bool any_static) {
-  const std::string vector = fmt::format("{:g} min vector", st.vector_time_s / 60.0);
-  std::vector<Entry> e{{Sample::OwnShip, "Own ship, " + vector},
-                       {Sample::Target, "Target, " + vector},
-                       {Sample::Dangerous, "Target in conflict"}};
-  if (any_static) e.push_back({Sample::Hazard, "Static target"});
-  e.insert(e.end(),
-           {{Sample::Circle, "Safety circle R"},
-            {Sample::ConeHot, "Cone holding ψ"},
-            {Sample::ConeCold, "Cone clear of ψ"},
-            {Sample::Forbidden, "Forbidden ψc"},
-            {Sample::Admissible, "Admissible ψa"},
-            {Sample::Marks, "ψ course, ψd demand"},
-            {Sample::Track, fmt::format("Track, dots {:g} min", st.past_dot_interval_s / 60.0)}});
-  return e;
-}
-
-struct Grid {
-  double sample_w, entry_w, line;
-  int columns, rows;
-};
-
-Grid legend_grid(double width_mm, const ChartStyle& st, const TextMetrics& m,
-                 const std::vector<Entry>& entries) {
-  Grid g{};
-  g.sample_w = 2.6 * st.text_mm;
-  g.line = 1.35 * st.text_mm;
-  double text_w = 0.0;
-  for (const Entry& e : entries) text_w = std::max(text_w, m.width_mm(e.text, st.text_mm, false));
-  g.entry_w = g.sample_w + st.gap_mm * 2 + text_w + st.gap_mm * 2;
-  g.columns = std::max(1, static_cast<int>((width_mm - 2 * st.gap_mm) / g.entry_w));
-  g.rows = (static_cast<int>(entries.size()) + g.columns - 1) / g.columns;
-  return g;
-}
-
-void draw_sample(DisplayList& out, const std::string& role, Sample s, const RectMm& r,
-                 const ChartStyle& st) {
-  const PointMm mid = r.centre();
-  const PointMm left{r.x_mm, mid.y_mm}, right{r.right_mm(), mid.y_mm};
-  auto path = [&](std::vector<PointMm> pts, bool closed, std::optional<StrokeStyle> sk,
-                  std::optional<FillStyle> f) {
-    out.add(Layer::FurnitureContent, role,
-            Path{std::move(pts), closed, std::move(sk), std::move(f)});
-  };
-  const double h = r.height_mm;
-  switch (s) {
-    case Sample::OwnShip:
-      path({{r.x_mm + st.own_ship_mm / 2, mid.y_mm}, right}, false,
-           stroke(st.own, st.bold_mm, st.vector_dash_mm), std::nullopt);
-      out.add(Layer::FurnitureContent, role,
-              Symbol{SymbolKind::OwnShip,
-                     {r.x_mm + st.own_ship_mm / 2, mid.y_mm},
-                     90.0,
-                     st.own_ship_mm,
-                     stroke(st.own, st.medium_mm),
-                     fill(st.sea, 1)});
-      break;
-    case Sample::Target:
-    case Sample::Dangerous: {
-      const bool d = s == Sample::Dangerous;
-      const std::string& tok = d ? st.danger : st.target;
-      const double size = d ? st.dangerous_target_mm : st.target_mm;
-      path({{r.x_mm + size / 2, mid.y_mm}, right}, false,
-           stroke(tok, d ? st.bold_mm : st.medium_mm, st.vector_dash_mm), std::nullopt);
-      out.add(Layer::FurnitureContent, role,
-              Symbol{SymbolKind::Target,
-                     {r.x_mm + size / 2, mid.y_mm},
-                     90.0,
-                     size,
-                     stroke(tok, d ? st.bold_mm : st.medium_mm),
-                     fill(tok, 3)});
-      break;
-    }
-    case Sample::Hazard:
-      out.add(Layer::FurnitureContent, role,
-              Symbol{SymbolKind::Hazard, mid, 0.0, st.hazard_mm, stroke(st.danger, st.medium_mm),
-                     fill(st.danger, 1)});
-      break;
-    case Sample::Circle:
-      out.add(Layer::FurnitureContent, role,
-              Arc{mid, h * 0.42, 0.0, 360.0, false, stroke(st.circle, st.thin_mm, st.dash_mm),
-                  std::nullopt});
-      break;
-    case Sample::ConeHot:
-    case Sample::ConeCold: {
-      const std::string& tok = s == Sample::ConeHot ? st.danger : st.neutral;
-      const std::vector<PointMm> tri{
-          left, {r.right_mm(), r.y_mm + 0.1 * h}, {r.right_mm(), r.bottom_mm() - 0.1 * h}};
-      path(tri, true, std::nullopt, fill(tok, s == Sample::ConeHot ? 2 : 3));
-      path({tri[1], tri[0], tri[2]}, false,
-           stroke(tok, s == Sample::ConeHot ? st.medium_mm : st.thin_mm), std::nullopt);
-      break;
-    }
-    case Sample::Forbidden:
-    case Sample::Admissible:
-      path({left, right}, false,
-           stroke(s == Sample::Forbidden ? st.danger : st.admissible, st.rose_band_mm),
-           std::nullopt);
-      break;
-    case Sample::Marks: {
-      path({{r.x_mm + 0.25 * r.width_mm, mid.y_mm - st.rose_band_mm},
-            {r.x_mm + 0.25 * r.width_mm, mid.y_mm + st.rose_band_mm}},
-           false, stroke(st.own, st.medium_mm), std::nullopt);
-      const double x = r.x_mm + 0.7 * r.width_mm, t = st.time_mark_mm;
-      path({{x, mid.y_mm + t}, {x - t, mid.y_mm - t * 1.4}, {x + t, mid.y_mm - t * 1.4}}, true,
-           stroke(st.mariner, st.thin_mm), fill(st.mariner));
-      break;
-    }
-    case Sample::Track:
-      path({left, right}, false, stroke(st.own_track, st.medium_mm), std::nullopt);
-      for (double f : {0.2, 0.5, 0.8}) {
-        out.add(Layer::FurnitureContent, role,
-                Symbol{SymbolKind::PastPosition,
-                       {r.x_mm + f * r.width_mm, mid.y_mm},
-                       0.0,
-                       st.past_dot_mm * 1.5,
-                       stroke(st.own_track, st.thin_mm),
-                       fill(st.own_track)});
-      }
-      break;
-  }
-}
-
-}  // namespace
-
-double legend_height_mm(double box_width_mm, const ChartStyle& st, const TextMetrics& metrics,
-                        bool any_static) {
-  const auto entries = legend_entries(st, any_static);
-  const Grid g = legend_grid(box_width_mm, st, metrics, entries);
-  return g.rows * g.line + 2 * st.gap_mm;
-}
-
-void draw_legend(DisplayList& out, const RectMm& box, const ChartStyle& st,
-                 const TextMetrics& metrics, bool any_static, const std::string& prefix) {
-  const auto entries = legend_entries(st, any_static);
-  const Grid g = legend_grid(box.width_mm, st, metrics, entries);
-  const double used_h = g.rows * g.line + 2 * st.gap_mm;
-  panel(out, prefix + "legend", {box.x_mm, box.y_mm, box.width_mm, std::min(box.height_mm, used_h)},
-        st);
-  for (std::size_t k = 0; k < entries.size(); ++k) {
-    const int col = static_cast<int>(k) / g.rows;
-    const int row = static_cast<int>(k) % g.rows;
-    const double x = box.x_mm + st.gap_mm * 2 + col * g.entry_w;
-    const double y = box.y_mm + st.gap_mm + row * g.line;
-    const RectMm sample{x, y + 0.12 * g.line, g.sample_w, 0.76 * g.line};
-    const std::string role = prefix + "legend:" + std::to_string(k);
-    draw_sample(out, role, entries[k].sample, sample, st);
-    out.add(Layer::Text, role + ":text",
-            make_text(st, entries[k].text, {sample.right_mm() + 2 * st.gap_mm, y + g.line / 2},
-                      Anchor::Left));
-  }
+int data_box_rows(const Decision& decision) {
+  int rows = 4;
+  for (const TargetAssessment& a : decision.targets) rows += a.considered ? 2 : 3;
+  return rows;
 }
 
 }  // namespace vochart::chart::detail

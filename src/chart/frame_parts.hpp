@@ -1,6 +1,7 @@
 #pragma once
 // The parts of a key-frame chart, one function per layer group, sharing one context.
 
+#include <optional>
 #include <string>
 
 #include "label_placer.hpp"
@@ -25,6 +26,15 @@ struct FrameContext {
   PointMm page(const Eigen::Vector2d& ne_m) const { return view.to_page(ne_m); }
   Eigen::Vector2d own_position() const { return {now.own.x_m, now.own.y_m}; }
   const std::string& target_name(std::size_t i) const { return result.scenario.targets[i].name; }
+  /// The decision acts on target i and the current course lies in its cone: drawn red.
+  bool threat(std::size_t i) const {
+    const TargetAssessment& a = now.decision.targets[i];
+    return a.conflict && a.considered;
+  }
+  /// The decision left target i out of the forbidden set: drawn as ignored.
+  bool ignored(std::size_t i) const { return !now.decision.targets[i].considered; }
+  /// Whether a point is on the chart (ships off it get no symbol and no label).
+  bool on_chart(PointMm p) const { return view.area().contains(p); }
   /// Clips a polyline to the chart area and adds every piece.
   void add_clipped(Layer layer, const std::string& role, const std::vector<PointMm>& points,
                    const StrokeStyle& stroke) const;
@@ -45,6 +55,10 @@ std::string format_speed(double mps);   ///< "11.8 kn"
 void draw_sea(const FrameContext& c);
 void draw_graticule(const FrameContext& c, bool labels);
 void draw_hazards_and_circles(const FrameContext& c);
+/// The decision's action range as a dashed ring around the own ship (its label: draw_labels).
+void draw_action_range(const FrameContext& c);
+/// "ignored: beyond action range" and the like, for a target the decision left out; empty if not.
+std::string ignored_note(const TargetAssessment& a);
 void draw_collision_cones(const FrameContext& c);
 void draw_course_rose(const FrameContext& c);
 void draw_tracks(const FrameContext& c);
@@ -64,13 +78,33 @@ struct ScaleBar {
 ScaleBar scale_bar_for(double mm_per_m, double size_scale, double max_mm);
 /// North arrow top-left, scale bar bottom-left, panel label top-right; blocks their boxes.
 void draw_furniture(const FrameContext& c);
+/// A place for a velocity inset of `side_mm` inside the chart that hides no ship, safety
+/// circle, course rose or furniture (call it after the ships are drawn, before the labels);
+/// nothing when every place along the border hides something.
+std::optional<RectMm> free_inset_box(const FrameContext& c, double side_mm);
 void draw_velocity_inset(const FrameContext& c, const RectMm& box);
 void draw_data_box(const FrameContext& c, const RectMm& box);
+/// The rows the data box of an instant needs.
+int data_box_rows(const Decision& decision);
+/// A furniture panel: page-filled, bordered.
+void panel(DisplayList& out, const std::string& role, const RectMm& box, const ChartStyle& st);
+/// A furniture text at the style's size.
+Text make_text(const ChartStyle& st, std::string s, PointMm at, Anchor align, bool bold = false);
+/// What a legend explains besides what every frame shows: the kinds of things in its frames.
+struct LegendContent {
+  bool any_static = false;
+  std::optional<double> action_range_m;  ///< the range ring
+  bool beyond_range = false;             ///< a target ignored beyond the action range
+  bool standing_on = false;              ///< a target ignored while standing on
+};
+/// The legend of a figure showing `frames` of `result`.
+LegendContent legend_content(const SimResult& result, std::span<const KeyFrame> frames);
 /// The legend: entries in rows and columns filling `box`.
 void draw_legend(DisplayList& out, const RectMm& box, const ChartStyle& style,
-                 const TextMetrics& metrics, bool any_static, const std::string& prefix);
+                 const TextMetrics& metrics, const LegendContent& content,
+                 const std::string& prefix);
 /// The height a legend of `box_width_mm` needs.
 double legend_height_mm(double box_width_mm, const ChartStyle& style, const TextMetrics& metrics,
-                        bool any_static);
+                        const LegendContent& content);
 
 }  // namespace vochart::chart::detail

@@ -121,52 +121,69 @@ ChartStyle capped_to_scale(const ChartStyle& style, const SimResult& result, con
 
 namespace {
 
-void draw_panel(DisplayList& out, const RectMm& area, const std::optional<RectMm>& inset_box,
-                const SimResult& result, const KeyFrame& frame, const ChartStyle& style,
-                bool grid_labels, const TextMetrics& metrics, const std::string& prefix) {
+// The inset's side inside a chart: about a third of the panel, smaller when that hides something.
+constexpr double kInsetSides[] = {0.36, 0.31};
+
+// Draws one chart; with `free_inset` the inset goes where it hides nothing, and when there is no
+// such place nothing is drawn and the result is false.
+bool draw_panel(DisplayList& out, const RectMm& area, std::optional<RectMm> inset_box,
+                bool free_inset, const SimResult& result, const KeyFrame& frame,
+                const ChartStyle& style, bool grid_labels, const TextMetrics& metrics,
+                const std::string& prefix) {
   VOCHART_CHECK(frame.instant < result.instants.size(),
                 "key frame instant " + std::to_string(frame.instant) + " outside the run");
+  const std::size_t mark = out.items.size();
   const Viewport view = chart_viewport(result, area, style);
   const ChartStyle chart_style = capped_to_scale(style, result, view);
   LabelPlacer labels(area.inflated(-0.5 * style.gap_mm), metrics);
   const FrameContext c{result,      frame,  result.instants[frame.instant],
                        chart_style, view,   metrics,
                        out,         labels, prefix};
-  if (inset_box && area.intersects(*inset_box)) labels.block(*inset_box);
   draw_sea(c);
   draw_furniture(c);
+  draw_action_range(c);
   draw_hazards_and_circles(c);
   draw_collision_cones(c);
   draw_tracks(c);
   draw_targets(c);
   draw_own_ship(c);
   draw_course_rose(c);
+  if (free_inset) {
+    for (double share : kInsetSides) {
+      inset_box = free_inset_box(c, std::min(area.width_mm, area.height_mm) * share);
+      if (inset_box) break;
+    }
+    if (!inset_box) {
+      out.items.resize(mark);
+      return false;
+    }
+  }
+  if (inset_box && area.intersects(*inset_box)) labels.block(inset_box->inflated(style.gap_mm));
   draw_labels(c);
   draw_graticule(c, grid_labels);
   if (inset_box) draw_velocity_inset(c, *inset_box);
+  return true;
 }
 
 }  // namespace
 
-void draw_keyframe_panel(DisplayList& out, const RectMm& area, const SimResult& result,
+bool draw_keyframe_panel(DisplayList& out, const RectMm& area, const SimResult& result,
                          const KeyFrame& frame, const ChartStyle& style,
                          const PanelContent& content, const TextMetrics& metrics,
                          const std::string& role_prefix) {
   RectMm chart = area;
   std::optional<RectMm> inset;
-  if (content.inset) {
-    if (area.width_mm > 1.25 * area.height_mm) {
-      // Wide panels (slides): the inset gets its own column, the chart keeps every track visible.
-      const double side = std::min(area.height_mm * 0.62, area.width_mm * 0.3);
-      chart.width_mm -= side + style.gap_mm;
-      inset = RectMm{chart.right_mm() + style.gap_mm, area.y_mm, side, side};
-    } else {
-      const double side = std::min(area.width_mm, area.height_mm) * 0.36;
-      const double m = style.gap_mm;
-      inset = RectMm{area.right_mm() - side - m, area.bottom_mm() - side - m, side, side};
-    }
+  const bool column = content.inset && (content.place == InsetPlace::Column ||
+                                        area.width_mm > 1.25 * area.height_mm);
+  if (column) {
+    // Wide panels (slides), or no free place: the inset gets its own column, the chart keeps
+    // every ship in view.
+    const double side = std::min(area.height_mm * 0.62, area.width_mm * 0.3);
+    chart.width_mm -= side + style.gap_mm;
+    inset = RectMm{chart.right_mm() + style.gap_mm, area.y_mm, side, side};
   }
-  draw_panel(out, chart, inset, result, frame, style, content.grid_labels, metrics, role_prefix);
+  return draw_panel(out, chart, inset, content.inset && !column, result, frame, style,
+                    content.grid_labels, metrics, role_prefix);
 }
 
 DisplayList build_keyframe(const SimResult& result, const KeyFrame& frame,
@@ -178,16 +195,35 @@ DisplayList build_keyframe(const SimResult& result, const KeyFrame& frame,
   out.height_mm = kKeyFrameHeightMm;
   out.background_token = style.page;
 
+  // The chart on the left; on the right the velocity inset, the data box and the legend. When
+  // the three do not fit (many targets), the inset gives up height down to kMinInsetMm and then
+  // the legend becomes a strip under the chart.
   const double edge = 3.0;
   const double sidebar_mm = 90.0;
-  const RectMm chart{edge, edge, out.width_mm - sidebar_mm - 3 * edge, out.height_mm - 2 * edge};
-  const double side_x = chart.right_mm() + edge;
-  const RectMm inset{side_x, edge, sidebar_mm, sidebar_mm};
-  draw_panel(out, chart, inset, result, frame, style, true, metrics, "");
-
+  constexpr double kMinInsetMm = 40.0;
+  const double side_x = out.width_mm - sidebar_mm - edge;
+  const Decision& decision = result.instants.at(frame.instant).decision;
   const double line = 1.3 * style.text_mm;
-  const double data_rows = 4.0 + 2.0 * static_cast<double>(result.scenario.targets.size());
-  const RectMm data{side_x, inset.bottom_mm() + edge, sidebar_mm, data_rows * line + line * 0.6};
+  const double data_h = data_box_rows(decision) * line + line * 0.6;
+  const KeyFrame frames[] = {frame};
+  const LegendContent legend_shows = legend_content(result, frames);
+  const double legend_h = legend_height_mm(sidebar_mm, style, metrics, legend_shows);
+  const double room = out.height_mm - 4 * edge - data_h;
+  const bool legend_in_sidebar = room - legend_h >= kMinInsetMm;
+  const double inset_side =
+      std::clamp(legend_in_sidebar ? room - legend_h : room, kMinInsetMm, sidebar_mm);
+  RectMm chart{edge, edge, side_x - 2 * edge, out.height_mm - 2 * edge};
+  RectMm legend{side_x, 0.0, sidebar_mm, legend_h};
+  if (!legend_in_sidebar) {
+    legend.x_mm = edge;
+    legend.width_mm = chart.width_mm;
+    legend.height_mm = legend_height_mm(chart.width_mm, style, metrics, legend_shows);
+    chart.height_mm -= legend.height_mm + edge;
+    legend.y_mm = chart.bottom_mm() + edge;
+  }
+  const RectMm inset{side_x, edge, sidebar_mm, inset_side};
+  draw_panel(out, chart, inset, false, result, frame, style, true, metrics, "");
+  const RectMm data{side_x, inset.bottom_mm() + edge, sidebar_mm, data_h};
   {
     const Viewport view = chart_viewport(result, chart, style);
     LabelPlacer unused(data, metrics);
@@ -195,11 +231,8 @@ DisplayList build_keyframe(const SimResult& result, const KeyFrame& frame,
                          unused, ""};
     draw_data_box(c, data);
   }
-  bool any_static = false;
-  for (const TargetSpec& t : result.scenario.targets) any_static = any_static || t.is_static;
-  const RectMm legend{side_x, data.bottom_mm() + edge, sidebar_mm,
-                      out.height_mm - edge - data.bottom_mm() - edge};
-  draw_legend(out, legend, style, metrics, any_static, "");
+  if (legend_in_sidebar) legend.y_mm = data.bottom_mm() + edge;
+  draw_legend(out, legend, style, metrics, legend_shows, "");
   out.sort_by_layer();
   return out;
 }

@@ -57,10 +57,11 @@ void draw_targets(const FrameContext& c) {
   for (std::size_t i = 0; i < c.now.targets.size(); ++i) {
     if (c.result.scenario.targets[i].is_static) continue;
     const TargetState& t = c.now.targets[i];
-    const bool danger = c.now.decision.targets[i].conflict;
+    const PointMm at = c.page(t.position_m);
+    if (!c.on_chart(at)) continue;  // a ship off the chart has no symbol (its track is clipped)
+    const bool danger = c.threat(i);
     const std::string& token = danger ? st.danger : st.target;
     const double size = danger ? st.dangerous_target_mm : st.target_mm;
-    const PointMm at = c.page(t.position_m);
     const PointMm ahead = page_direction(t.course_deg);
     const std::string name = c.target_name(i);
     // COG/SOG vector, dashed, the same vector time as the own ship's.
@@ -80,6 +81,7 @@ void draw_targets(const FrameContext& c) {
 void draw_own_ship(const FrameContext& c) {
   const ChartStyle& st = c.style;
   const PointMm at = c.page(c.own_position());
+  if (!c.on_chart(at)) return;
   const double course = c.now.own.course_deg;
   const PointMm ahead = page_direction(course);
   const PointMm beam = page_direction(course + 90.0);
@@ -109,50 +111,119 @@ void draw_own_ship(const FrameContext& c) {
                fill(st.sea, 1)});
 }
 
+namespace {
+
+// Up to 36 points on the action-range ring inside the chart, the diagonals first (where the ring
+// is least likely to run along a track).
+std::vector<PointMm> ring_label_places(const FrameContext& c, double radius_mm) {
+  std::vector<PointMm> out;
+  const PointMm own = c.page(c.own_position());
+  const RectMm inner = c.view.area().inflated(-2.0 * c.style.text_mm);
+  for (int k = 0; k < 36; ++k) {
+    const double deg = 45.0 + 90.0 * (k % 4) + 10.0 * (k / 4);
+    const PointMm p = offset(own, page_direction(deg), radius_mm);
+    if (inner.contains(p)) out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace
+
 void draw_labels(const FrameContext& c) {
-  // Keep labels off every symbol and line drawn in this panel so far (cone fills excepted).
+  // Keep labels off every symbol and line drawn in this panel so far (cone fills excepted); the
+  // action-range ring once its own label sits on it.
+  std::vector<PointMm> ring;  // the ring's outline, in pieces of two points
   for (const Item& item : c.out.items) {
     if (!item.role.starts_with(c.prefix) || item.layer < Layer::Hazards ||
         item.layer > Layer::Rings)
       continue;
+    if (item.role == c.prefix + "action-range") {
+      std::vector<PointMm> pts;
+      if (const auto* arc = std::get_if<Arc>(&item.shape))
+        pts = arc_points(arc->centre, arc->radius_mm, 0.0, 360.0, 2.0);
+      if (const auto* path = std::get_if<Path>(&item.shape)) pts = path->points;
+      for (std::size_t k = 0; k + 1 < pts.size(); ++k)
+        ring.insert(ring.end(), {pts[k], pts[k + 1]});
+      continue;
+    }
     if (const auto* sym = std::get_if<Symbol>(&item.shape)) {
       c.labels.block(shape_bounds(*sym, c.metrics).inflated(0.3 * c.style.gap_mm));
-    } else if (const auto* path = std::get_if<Path>(&item.shape)) {
+      continue;
+    }
+    // Safety circles and cone edges (thin, and around or from a ship) may be crossed by a label
+    // rather than have it moved away from its ship.
+    const std::string base = item.role.substr(c.prefix.size());
+    const bool soft = base.starts_with("safety-circle:") || base.starts_with("cone");
+    if (const auto* path = std::get_if<Path>(&item.shape)) {
       if (path->fill && !path->stroke) continue;
       const double w = (path->stroke ? path->stroke->width_mm : 0.0) + 0.4 * c.style.gap_mm;
       for (std::size_t k = 0; k + 1 < path->points.size(); ++k)
-        c.labels.block_segment(path->points[k], path->points[k + 1], w);
+        c.labels.block_segment(path->points[k], path->points[k + 1], w, soft);
     } else if (const auto* arc = std::get_if<Arc>(&item.shape)) {
       if (!arc->stroke) continue;
       const auto pts = arc_points(arc->centre, arc->radius_mm, arc->from_deg, arc->sweep_deg, 4.0);
       for (std::size_t k = 0; k + 1 < pts.size(); ++k)
-        c.labels.block_segment(pts[k], pts[k + 1], arc->stroke->width_mm);
+        c.labels.block_segment(pts[k], pts[k + 1], arc->stroke->width_mm, soft);
     }
   }
   const ChartStyle& st = c.style;
-  auto label = [&](const std::string& role, std::string s, PointMm at, double clearance,
+  // The range ring's label: on the ring, backed so that the dashes stop at it.
+  const std::optional<double>& range_m = c.now.decision.action_range_m;
+  const double ring_mm = range_m ? *range_m * c.view.mm_per_m() : 0.0;
+  if (range_m) {
+    Text t = c.text(format_nm(*range_m));
+    t.token = st.text_secondary;
+    t.backing = FillStyle{st.sea, 1.0};
+    const std::vector<PointMm> places = ring_label_places(c, ring_mm);
+    if (auto placed = c.labels.place_on(t, places))
+      c.add(Layer::Text, "label:action-range", *placed);
+  }
+  for (std::size_t k = 0; k + 1 < ring.size(); k += 2)
+    c.labels.block_segment(ring[k], ring[k + 1], st.thin_mm, true);
+  // Every ship on the chart is an anchor: a label is nearer its own ship than any other.
+  const PointMm own = c.page(c.own_position());
+  std::vector<bool> shown(c.now.targets.size());
+  if (c.on_chart(own)) c.labels.add_anchor(own);
+  for (std::size_t i = 0; i < c.now.targets.size(); ++i) {
+    shown[i] = c.on_chart(c.page(c.now.targets[i].position_m));
+    if (shown[i]) c.labels.add_anchor(c.page(c.now.targets[i].position_m));
+  }
+  auto label = [&](const std::string& name, std::string s, PointMm at, double clearance,
                    const std::string& token, bool bold) {
     Text t = c.text(std::move(s), 1.0, bold);
     t.token = token;
-    c.add(Layer::Text, role, c.labels.place(t, at, clearance));
+    const PlacedLabel placed = c.labels.place_with_leader(t, at, clearance);
+    if (placed.leader) {
+      c.add(Layer::Rings, "leader:" + name,
+            Path{{placed.leader->first, placed.leader->second},
+                 false,
+                 stroke(token, st.thin_mm * 0.75),
+                 std::nullopt});
+    }
+    c.add(Layer::Text, "label:" + name, placed.text);
   };
-  const PointMm own = c.page(c.own_position());
-  label("label:own", c.result.scenario.own_ship.name, own, st.own_ship_mm / 2 + st.gap_mm, st.own,
-        true);
+  if (c.on_chart(own)) {
+    // Outside the course rose, which is part of the own ship's display.
+    const double rose_mm = st.rose_radius_mm + st.rose_band_mm / 2 + 1.6 * st.time_mark_mm;
+    label("own", c.result.scenario.own_ship.name, own,
+          std::max(st.own_ship_mm / 2, rose_mm) + st.gap_mm, st.own, true);
+  }
   for (std::size_t i = 0; i < c.now.targets.size(); ++i) {
-    const bool danger = c.now.decision.targets[i].conflict;
+    if (!shown[i]) continue;  // no label for a ship off the chart
+    const bool danger = c.threat(i);
     const bool hazard = c.result.scenario.targets[i].is_static;
     const double size = hazard ? st.hazard_mm : danger ? st.dangerous_target_mm : st.target_mm;
-    label("label:" + c.target_name(i), c.target_name(i), c.page(c.now.targets[i].position_m),
+    label(c.target_name(i), c.target_name(i), c.page(c.now.targets[i].position_m),
           size / 2 + st.gap_mm, danger || hazard ? st.danger : st.target, danger);
   }
+  if (!c.on_chart(own)) return;
   const Decision& dec = c.now.decision;
   const double r = st.rose_radius_mm + st.rose_band_mm + 1.6 * st.time_mark_mm * 1.5;
   const bool same = std::abs(wrap_180(dec.demanded_course_deg - dec.course_deg)) < 0.05;
-  label("label:psi", same ? "ψ = ψd" : "ψ", offset(own, page_direction(dec.course_deg), r),
-        st.gap_mm, st.own, false);
+  label("psi", same ? "ψ = ψd" : "ψ", offset(own, page_direction(dec.course_deg), r), st.gap_mm,
+        st.own, false);
   if (!same) {
-    label("label:psi-d", "ψd", offset(own, page_direction(dec.demanded_course_deg), r), st.gap_mm,
+    label("psi-d", "ψd", offset(own, page_direction(dec.demanded_course_deg), r), st.gap_mm,
           st.mariner, false);
   }
 }

@@ -81,9 +81,10 @@ void draw_velocity_inset(const FrameContext& c, const RectMm& box) {
       const double reach = 3.0 * (plot.width_mm + plot.height_mm);
       const PointMm l = offset(apex, page_direction(axis_deg - alpha), reach);
       const PointMm r = offset(apex, page_direction(axis_deg + alpha), reach);
-      const std::string& token = a.conflict ? st.danger : st.neutral;
+      const std::string& token = c.threat(i) ? st.danger : st.neutral;
       auto cone = clip_polygon({apex, l, r}, plot);
-      if (!cone.empty())
+      // An ignored target's obstacle: its edges only (as on the chart).
+      if (!cone.empty() && !c.ignored(i))
         c.add(Layer::FurnitureContent, "inset:vo:" + name,
               Path{std::move(cone), true, std::nullopt, fill(token, 3)});
       const StrokeStyle edge =
@@ -136,13 +137,36 @@ void draw_velocity_inset(const FrameContext& c, const RectMm& box) {
   }
   for (const PointMm& q : arc_points(origin, r_mm, 0.0, 360.0, 6.0))
     labels.block({q.x_mm - band, q.y_mm - band, 2 * band, 2 * band});
+  std::vector<PointMm> labelled;  // targets with the same velocity share one label "TS2, TS3"
   for (std::size_t i = 0; i < c.now.targets.size(); ++i) {
     const PointMm apex = to_page(c.now.targets[i].velocity_mps);
     if (!plot.contains(apex) || c.result.scenario.targets[i].is_static) continue;
-    Text t = c.text(c.target_name(i));
-    t.token = dec.targets[i].conflict ? st.danger : st.target;
-    c.add(Layer::Text, "inset:label:" + c.target_name(i),
-          labels.place(t, apex, st.past_dot_mm + st.gap_mm * 0.5));
+    bool shared = false;
+    for (const PointMm& q : labelled) shared = shared || distance_mm(q, apex) < st.past_dot_mm;
+    if (shared) continue;
+    labelled.push_back(apex);
+    std::string names = c.target_name(i);
+    bool any_threat = c.threat(i);
+    for (std::size_t j = i + 1; j < c.now.targets.size(); ++j) {
+      if (c.result.scenario.targets[j].is_static ||
+          distance_mm(to_page(c.now.targets[j].velocity_mps), apex) >= st.past_dot_mm)
+        continue;
+      names += ", " + c.target_name(j);
+      any_threat = any_threat || c.threat(j);
+    }
+    Text t = c.text(names);
+    t.token = any_threat ? st.danger : st.target;
+    const PlacedLabel placed = labels.place_with_leader(t, apex, st.past_dot_mm + st.gap_mm * 0.5);
+    // A small inset may have no room: the dot unlabelled beats a label over another's.
+    if (!placed.free) continue;
+    if (placed.leader) {
+      c.add(Layer::FurnitureContent, "inset:leader:" + c.target_name(i),
+            Path{{placed.leader->first, placed.leader->second},
+                 false,
+                 stroke(t.token, st.thin_mm * 0.75),
+                 std::nullopt});
+    }
+    c.add(Layer::Text, "inset:label:" + c.target_name(i), placed.text);
   }
   Text sog = c.text("|V| = " + format_speed(own_speed));
   sog.token = st.text_secondary;

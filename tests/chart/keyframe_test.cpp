@@ -177,7 +177,8 @@ TEST_CASE(
   CHECK(checked >= 8);
 }
 
-TEST_CASE("targets in conflict are red and larger, the others ARPAT", "[chart][symbols]") {
+TEST_CASE("targets in conflict that the decision considers are red and larger, the others ARPAT",
+          "[chart][symbols]") {
   const ChartStyle style;
   int dangerous = 0, safe = 0;
   for (int scenario : {1, 2}) {
@@ -189,12 +190,15 @@ TEST_CASE("targets in conflict are red and larger, the others ARPAT", "[chart][s
         if (run.scenario.targets[i].is_static) continue;
         const std::string& name = run.scenario.targets[i].name;
         const Symbol& s = *test::shapes_of<Symbol>(list, "target:" + name).at(0);
-        const bool conflict = in.decision.targets[i].conflict;
+        const TargetAssessment& a = in.decision.targets[i];
+        const bool conflict = a.conflict && a.considered;
         INFO("scenario " << scenario << " frame " << f.label << " " << name);
         CHECK(s.stroke.token == (conflict ? "DNGHL" : "ARPAT"));
         CHECK(s.size_mm == (conflict ? style.dangerous_target_mm : style.target_mm));
         const auto cone = test::shapes_of<Path>(list, "cone:" + name);
-        if (!cone.empty()) CHECK(cone[0]->fill->token == (conflict ? "DNGHL" : "CHGRF"));
+        // An ignored target's cone is an outline (truthful_frames_test checks those).
+        if (!cone.empty() && a.considered)
+          CHECK(cone[0]->fill->token == (conflict ? "DNGHL" : "CHGRF"));
         (conflict ? dangerous : safe) += 1;
       }
     }

@@ -150,7 +150,8 @@ TEST_CASE(
       for (std::size_t i = 0; i < dec.targets.size(); ++i) {
         const std::string role = "cone:" + run.scenario.targets[i].name;
         const auto cones = test::shapes_of<Path>(list, role);
-        if (cones.empty()) continue;
+        // An ignored target's cone is an outline without fill (beyond the action range).
+        if (cones.empty() || !dec.targets[i].considered) continue;
         const auto p = free_point_in(list, *cones[0], role);
         if (!p) continue;
         const bool hot = dec.targets[i].conflict;

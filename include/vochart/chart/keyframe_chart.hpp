@@ -18,10 +18,17 @@ struct KeyFrameOptions {
   const TextMetrics* metrics = nullptr;  ///< null: DejaVu Sans estimate
 };
 
+/// Where a panel's velocity-space inset goes.
+enum class InsetPlace {
+  Free,    ///< inside the chart, at a place along its border that hides nothing
+  Column,  ///< in a column of its own right of a narrower chart (wide panels always)
+};
+
 /// What a panel shows besides the chart.
 struct PanelContent {
-  bool inset = true;  ///< velocity-space inset in a corner (or a column, for wide panels)
+  bool inset = true;  ///< velocity-space inset (see InsetPlace)
   bool grid_labels = true;
+  InsetPlace place = InsetPlace::Free;
 };
 
 /// Around every ship the view keeps this many of its safety radii (the own ship: the largest R).
@@ -52,8 +59,10 @@ DisplayList build_keyframe(const SimResult& result, const KeyFrame& frame,
                            const KeyFrameOptions& options = {});
 
 /// One key frame's chart drawn into `area` of `out` with an already scaled style (the composite's
-/// panels). Role names get the prefix `role_prefix` (e.g. "a/").
-void draw_keyframe_panel(DisplayList& out, const RectMm& area, const SimResult& result,
+/// panels). Role names get the prefix `role_prefix` (e.g. "a/"). Returns false, and adds
+/// nothing, when the inset was to be placed free and no place hides nothing (draw it again with
+/// InsetPlace::Column).
+bool draw_keyframe_panel(DisplayList& out, const RectMm& area, const SimResult& result,
                          const KeyFrame& frame, const ChartStyle& style,
                          const PanelContent& content, const TextMetrics& metrics,
                          const std::string& role_prefix = "");
