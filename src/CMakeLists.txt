@@ -34,11 +34,28 @@ set_source_files_properties(render3d/supersample.cpp PROPERTIES COMPILE_OPTIONS 
 # chart: the palettes are data. data/*.json is turned into a C++ table at configure time
 # (string(JSON)), so the binary needs no file at run time and no JSON parser; editing a palette
 # re-configures.
-set(VOCHART_PALETTE_FILES ${PROJECT_SOURCE_DIR}/data/s52-palettes.json ${PROJECT_SOURCE_DIR}/data/print-palette.json)
+set(VOCHART_PALETTE_FILES ${PROJECT_SOURCE_DIR}/data/s52-palettes.json ${PROJECT_SOURCE_DIR}/data/print-palette.json
+    ${PROJECT_SOURCE_DIR}/data/figure-tokens.json)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${VOCHART_PALETTE_FILES})
 set(palette_rows "")
+set(fill_floor_rows "")
 foreach(palette_file IN LISTS VOCHART_PALETTE_FILES)
   file(READ ${palette_file} palette_json)
+  # Optional: the least opacity of fills in a token, per palette.
+  string(JSON floor_count ERROR_VARIABLE no_floors LENGTH "${palette_json}" fill_opacity_at_least)
+  if(NOT no_floors)
+    math(EXPR floor_last "${floor_count} - 1")
+    foreach(p RANGE ${floor_last})
+      string(JSON palette_name MEMBER "${palette_json}" fill_opacity_at_least ${p})
+      string(JSON token_count LENGTH "${palette_json}" fill_opacity_at_least ${palette_name})
+      math(EXPR token_last "${token_count} - 1")
+      foreach(t RANGE ${token_last})
+        string(JSON token MEMBER "${palette_json}" fill_opacity_at_least ${palette_name} ${t})
+        string(JSON least GET "${palette_json}" fill_opacity_at_least ${palette_name} ${token})
+        string(APPEND fill_floor_rows "    {\"${palette_name}\", \"${token}\", ${least}},\n")
+      endforeach()
+    endforeach()
+  endif()
   string(JSON palette_count LENGTH "${palette_json}" palettes)
   math(EXPR palette_last "${palette_count} - 1")
   foreach(p RANGE ${palette_last})
@@ -61,6 +78,12 @@ namespace vochart::chart::detail {
 std::span<const PaletteRow> palette_rows() {
   static const PaletteRow rows[] = {
 ${palette_rows}  };
+  return rows;
+}
+
+std::span<const FillFloorRow> fill_floor_rows() {
+  static const FillFloorRow rows[] = {
+${fill_floor_rows}  };
   return rows;
 }
 

@@ -77,7 +77,7 @@ void draw_collision_cones(const FrameContext& c) {
       cone.push_back(q);
     }
     const bool hot = a.conflict;
-    const std::string& token = hot ? st.danger : st.neutral;
+    const std::string& token = hot ? st.cone_danger : st.cone_clear;
     auto clipped = clip_polygon(cone, c.view.area());
     if (!clipped.empty()) {
       c.add(Layer::Cones, "cone:" + c.target_name(i),

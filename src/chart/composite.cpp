@@ -23,6 +23,7 @@ DisplayList build_composite(const SimResult& result, std::span<const KeyFrame> f
   DisplayList out;
   out.width_mm = preset.composite_width_mm;
   out.background_token = style.page;
+  out.png_dpi = preset.png_dpi;
   const double legend_h =
       detail::legend_height_mm(out.width_mm - 2 * margin, style, metrics, any_static);
   const double panel_w = (out.width_mm - 2 * margin - (columns - 1) * gap) / columns;

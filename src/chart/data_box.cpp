@@ -217,7 +217,7 @@ void draw_sample(DisplayList& out, const std::string& role, Sample s, const Rect
       break;
     case Sample::ConeHot:
     case Sample::ConeCold: {
-      const std::string& tok = s == Sample::ConeHot ? st.danger : st.neutral;
+      const std::string& tok = s == Sample::ConeHot ? st.cone_danger : st.cone_clear;
       const std::vector<PointMm> tri{
           left, {r.right_mm(), r.y_mm + 0.1 * h}, {r.right_mm(), r.bottom_mm() - 0.1 * h}};
       path(tri, true, std::nullopt, fill(tok, s == Sample::ConeHot ? 2 : 3));

@@ -1,5 +1,6 @@
 #include "vochart/chart/palette.hpp"
 
+#include <algorithm>
 #include <charconv>
 
 #include "palette_table.hpp"
@@ -25,9 +26,12 @@ const Palettes& all_palettes() {
       if (!by_name.contains(row.palette)) names.emplace_back(row.palette);
       by_name[row.palette][row.token] = parse_hex_colour(row.hex);
     }
+    std::map<std::string, std::map<std::string, double, std::less<>>> floors;
+    for (const detail::FillFloorRow& row : detail::fill_floor_rows())
+      floors[row.palette][row.token] = row.least_opacity;
     Palettes p;
     p.names = names;
-    for (const std::string& n : names) p.palettes.emplace_back(n, by_name[n]);
+    for (const std::string& n : names) p.palettes.emplace_back(n, by_name[n], floors[n]);
     return p;
   }();
   return loaded;
@@ -49,8 +53,14 @@ Rgb parse_hex_colour(std::string_view hex) {
   return Rgb{channel(1), channel(3), channel(5)};
 }
 
-Palette::Palette(std::string name, std::map<std::string, Rgb, std::less<>> colours)
-    : name_(std::move(name)), colours_(std::move(colours)) {}
+Palette::Palette(std::string name, std::map<std::string, Rgb, std::less<>> colours,
+                 std::map<std::string, double, std::less<>> fill_floors)
+    : name_(std::move(name)), colours_(std::move(colours)), fill_floors_(std::move(fill_floors)) {}
+
+double Palette::fill_opacity(std::string_view token, double requested) const {
+  const auto it = fill_floors_.find(token);
+  return it == fill_floors_.end() ? requested : std::max(requested, it->second);
+}
 
 Rgb Palette::colour(std::string_view token) const {
   const auto it = colours_.find(token);

@@ -13,4 +13,12 @@ struct PaletteRow {
 
 std::span<const PaletteRow> palette_rows();
 
+struct FillFloorRow {
+  const char* palette;
+  const char* token;
+  double least_opacity;  ///< fills in this token are drawn at least this opaque
+};
+
+std::span<const FillFloorRow> fill_floor_rows();
+
 }  // namespace vochart::chart::detail

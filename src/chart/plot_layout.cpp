@@ -42,53 +42,81 @@ Text label_text(const ChartStyle& st, std::string s, PointMm at, Anchor a,
   return t;
 }
 
-}  // namespace
+// The value axis: the data's range (clamped to the spec's limits), widened to whole ticks.
+struct ValueAxis {
+  double lo = 0.0, hi = 1.0, step = 1.0;
+  std::vector<double> ticks;
+  bool clipped_low = false, clipped_high = false;  ///< some value lies beyond a limit
+};
 
-DisplayList draw_plot(const PlotSpec& spec, double width_mm, double height_mm, const ChartStyle& st,
-                      const TextMetrics& metrics) {
-  using detail::fill;
-  using detail::stroke;
-  DisplayList out;
-  out.width_mm = width_mm;
-  out.height_mm = height_mm;
-  out.background_token = "UIBCK";
+constexpr int kMaxTicks = 100;  // nice_step aims at 5 to 8; the bound holds whatever the data
 
-  // Data ranges.
-  double t0 = std::numeric_limits<double>::infinity(), t1 = -t0, y0 = t0, y1 = -t0;
+ValueAxis value_axis(const PlotSpec& spec) {
+  ValueAxis a;
+  double y0 = std::numeric_limits<double>::infinity(), y1 = -y0;
   for (const PlotSeries& s : spec.series) {
-    for (std::size_t k = 0; k < s.t_s.size(); ++k) {
-      t0 = std::min(t0, s.t_s[k]);
-      t1 = std::max(t1, s.t_s[k]);
-      if (!std::isfinite(s.value[k])) continue;
-      y0 = std::min(y0, std::max(s.value[k], spec.y_min_limit));
-      y1 = std::max(y1, std::min(s.value[k], spec.y_max_limit));
+    for (double v : s.value) {
+      if (!std::isfinite(v)) continue;
+      a.clipped_low = a.clipped_low || v < spec.y_min_limit;
+      a.clipped_high = a.clipped_high || v > spec.y_max_limit;
+      y0 = std::min(y0, std::max(v, spec.y_min_limit));
+      y1 = std::max(y1, std::min(v, spec.y_max_limit));
     }
   }
   for (const PlotLevel& l : spec.levels) {
     y0 = std::min(y0, l.value);
     y1 = std::max(y1, l.value);
   }
-  if (!(t1 > t0)) t1 = t0 + 1.0;
   if (!(y1 > y0)) {
     y0 = std::isfinite(y0) ? y0 - 1.0 : 0.0;
     y1 = y0 + 2.0;
   }
-  const double y_step = nice_step(y1 - y0, 5);
-  y0 = std::floor(y0 / y_step) * y_step;
-  y1 = std::ceil(y1 / y_step) * y_step;
+  a.step = nice_step(y1 - y0, 5);
+  a.lo = std::floor(y0 / a.step) * a.step;
+  a.hi = std::ceil(y1 / a.step) * a.step;
+  a.ticks = detail::multiples_within(a.lo - a.step * 1e-6, a.hi + a.step * 1e-6, a.step, kMaxTicks);
+  return a;
+}
+
+}  // namespace
+
+double y_tick_width_mm(const PlotSpec& spec, const ChartStyle& st, const TextMetrics& metrics) {
+  const ValueAxis y = value_axis(spec);
+  double width = 0.0;
+  for (double v : y.ticks)
+    width =
+        std::max(width, metrics.width_mm(tick_text(v, y.step, spec.courses), st.text_mm, false));
+  return width;
+}
+
+DisplayList draw_plot(const PlotSpec& spec, double width_mm, double height_mm, const ChartStyle& st,
+                      const TextMetrics& metrics, double tick_column_mm) {
+  using detail::fill;
+  using detail::stroke;
+  DisplayList out;
+  out.width_mm = width_mm;
+  out.height_mm = height_mm;
+  out.background_token = st.paper;
+
+  double t0 = std::numeric_limits<double>::infinity(), t1 = -t0;
+  for (const PlotSeries& s : spec.series) {
+    for (double t : s.t_s) {
+      t0 = std::min(t0, t);
+      t1 = std::max(t1, t);
+    }
+  }
+  if (!(t1 > t0)) t1 = t0 + 1.0;
+  const ValueAxis axis_y = value_axis(spec);
+  const double y0 = axis_y.lo, y1 = axis_y.hi, y_step = axis_y.step;
+  const std::vector<double>& y_ticks = axis_y.ticks;
   const double t_step = nice_step(t1 - t0, 8);
 
   // Layout: y label above the axis, legend on the same row to the right, tick labels left/below.
   const double pad = 2 * st.gap_mm;
   const double line = 1.3 * st.text_mm;
-  double tick_w = 0.0;
-  constexpr int kMaxTicks = 100;  // nice_step aims at 5 to 8; the bound holds whatever the data
-  const std::vector<double> y_ticks =
-      detail::multiples_within(y0 - y_step * 1e-6, y1 + y_step * 1e-6, y_step, kMaxTicks);
-  for (double v : y_ticks) {
-    tick_w =
-        std::max(tick_w, metrics.width_mm(tick_text(v, y_step, spec.courses), st.text_mm, false));
-  }
+  // The tick column is the widest of this plot's and the caller's, so that plots of one figure
+  // set share their axes box (t = 0 at the same x in each).
+  const double tick_w = std::max(tick_column_mm, y_tick_width_mm(spec, st, metrics));
   RectMm area{pad + tick_w + st.gap_mm * 1.5, pad + line * 1.6, 0.0, 0.0};
   area.width_mm = width_mm - area.x_mm - pad - st.gap_mm;
   area.height_mm = height_mm - area.y_mm - pad - 2.0 * line;
@@ -133,6 +161,30 @@ DisplayList draw_plot(const PlotSpec& spec, double width_mm, double height_mm, c
                      st.text));
   out.add(Layer::Text, "plot:y-label",
           label_text(st, spec.y_label, {pad, pad}, Anchor::TopLeft, st.text));
+  // Values beyond the spec's limits are cut at the axis; say so there, with a wedge pointing
+  // the way the line leaves the plot.
+  auto clip_note = [&](bool low, double limit) {
+    const double cap = kCapHeightEm * st.text_mm;
+    const double inset = st.gap_mm * 0.7;
+    // The note's capitals span [top, top + cap]; the wedge spans them too, pointing outward.
+    const double top = low ? area.bottom_mm() - inset - 1.4 * cap : area.y_mm + inset + 0.4 * cap;
+    const double x = low ? area.x_mm + st.gap_mm : area.right_mm() - st.gap_mm - cap;
+    const std::vector<PointMm> wedge =
+        low ? std::vector<PointMm>{{x, top}, {x + cap, top}, {x + cap / 2, top + cap}}
+            : std::vector<PointMm>{{x, top + cap}, {x + cap, top + cap}, {x + cap / 2, top}};
+    out.add(Layer::Furniture, low ? "plot:clip-mark:low" : "plot:clip-mark:high",
+            Path{wedge, true, std::nullopt, fill(st.text_secondary)});
+    const std::string what = fmt::format("{} {}{}: clipped", low ? "below" : "above",
+                                         tick_text(limit, y_step, spec.courses),
+                                         spec.y_unit.empty() ? "" : " " + spec.y_unit);
+    Text t =
+        label_text(st, what, {low ? x + cap + st.gap_mm * 0.5 : x - st.gap_mm * 0.5, top + cap / 2},
+                   low ? Anchor::Left : Anchor::Right, st.text_secondary);
+    t.backing = FillStyle{st.paper, 0.8};
+    out.add(Layer::Text, low ? "plot:clip-note:low" : "plot:clip-note:high", t);
+  };
+  if (axis_y.clipped_low) clip_note(true, spec.y_min_limit);
+  if (axis_y.clipped_high) clip_note(false, spec.y_max_limit);
 
   for (const auto& [t, label] : spec.keyframes) {
     const double x = px(t);
@@ -144,7 +196,7 @@ DisplayList draw_plot(const PlotSpec& spec, double width_mm, double height_mm, c
     Text k = label_text(st, fmt::format("({})", label),
                         {x + st.gap_mm * 0.5, area.y_mm + st.gap_mm * 0.5}, Anchor::TopLeft,
                         st.text_secondary);
-    k.backing = FillStyle{st.page, 0.8};
+    k.backing = FillStyle{st.paper, 0.8};
     out.add(Layer::Text, std::string("plot:keyframe-label:") + label, k);
   }
   for (const PlotLevel& l : spec.levels) {
@@ -156,7 +208,7 @@ DisplayList draw_plot(const PlotSpec& spec, double width_mm, double height_mm, c
                  std::nullopt});
     Text t = label_text(st, l.label, {area.right_mm() - st.gap_mm, y - st.gap_mm * 0.5},
                         Anchor::BottomRight, l.token);
-    t.backing = FillStyle{st.page, 0.8};
+    t.backing = FillStyle{st.paper, 0.8};
     out.add(Layer::Text, "plot:level-label", t);
   }
   // Series, clipped to the plot area and thinned to the output resolution.
@@ -213,7 +265,7 @@ DisplayList draw_plot(const PlotSpec& spec, double width_mm, double height_mm, c
     const PointMm at{px(m.t_s), py(m.value)};
     if (!area.contains(at)) continue;
     Text t = label_text(st, m.label, at, Anchor::TopLeft, m.token);
-    t.backing = FillStyle{st.page, 0.8};
+    t.backing = FillStyle{st.paper, 0.8};
     out.add(Layer::Text, "plot:marker-label", placer.place(t, at, marker_mm / 2 + st.gap_mm));
   }
   out.sort_by_layer();

@@ -111,6 +111,8 @@ DisplayList build_ecdf_plot(const std::vector<EcdfCurve>& curves, const std::str
   const double legend_h = static_cast<double>(curves.size()) * line;
   DisplayList out;
   out.width_mm = preset.plot_width_mm;
+  out.png_dpi = preset.png_dpi;
+  out.background_token = st.paper;
   out.height_mm = preset.plot_height_mm * 1.4 + legend_h;
   const double tick_w = default_text_metrics().width_mm("0.00", st.text_mm, false);
   const RectMm area{pad + tick_w + st.gap_mm * 2, pad + line * 1.5,
@@ -187,6 +189,8 @@ DisplayList build_rate_plot(const std::vector<RateBar>& all_bars, std::optional<
   const double line = 1.5 * st.text_mm, pad = 2 * st.gap_mm;
   DisplayList out;
   out.width_mm = preset.plot_width_mm;
+  out.png_dpi = preset.png_dpi;
+  out.background_token = st.paper;
   const double label_w = out.width_mm * 0.42;
   const double count_w = default_text_metrics().width_mm("100000 runs", st.text_mm, false);
   const RectMm area{pad + label_w + st.gap_mm * 2, pad + line * 1.2,
@@ -260,6 +264,8 @@ DisplayList build_heat_map(const HeatMap& map, const FigurePreset& preset) {
     row_w = std::max(row_w, metrics.width_mm(r, st.text_mm, false));
   DisplayList out;
   out.width_mm = preset.plot_width_mm;
+  out.png_dpi = preset.png_dpi;
+  out.background_token = st.paper;
   const std::size_t nr = std::max<std::size_t>(1, map.rows.size());
   const std::size_t nc = std::max<std::size_t>(1, map.columns.size());
   const double cell_h = 3.2 * line;
@@ -301,7 +307,7 @@ DisplayList build_heat_map(const HeatMap& map, const FigurePreset& preset) {
       if (share > 0.0) shade = FillStyle{st.danger, 0.15 + 0.75 * share};
       out.add(Layer::Background, "heatmap:cell",
               Path{box, true, stroke(st.border, st.thin_mm), shade});
-      const std::string token = share > 0.6 ? st.page : st.text;
+      const std::string token = share > 0.6 ? st.paper : st.text;
       out.add(Layer::Text, "heatmap:value",
               text_at(st, std::isfinite(v) ? fmt::format("{:.4f}", v) : "no runs",
                       {x0 + cell_w / 2, y0 + cell_h * 0.42}, Anchor::Centre, token));

@@ -8,6 +8,7 @@
 #include "vochart/chart/plots.hpp"
 #include "vochart/core/angles.hpp"
 #include "vochart/core/check.hpp"
+#include "vochart/core/units.hpp"
 
 namespace vochart::chart {
 
@@ -49,6 +50,7 @@ PlotSeries sample(const SimResult& r, std::string label, std::string token,
 PlotSpec course_spec(const SimResult& r) {
   PlotSpec spec;
   spec.y_label = "ψ, ψd (°)";
+  spec.y_unit = "°";
   spec.courses = true;
   // Unwrapped, so that a turn through north stays a continuous line; ticks print 000…359.
   double previous = r.instants.front().own.course_deg;
@@ -71,6 +73,7 @@ PlotSpec course_spec(const SimResult& r) {
 PlotSpec rudder_spec(const SimResult& r) {
   PlotSpec spec;
   spec.y_label = "δ (°), + starboard";
+  spec.y_unit = "°";
   spec.series = {sample(r, "δ", "SHIPS", {}, [](const Instant& in) { return in.own.rudder_deg; }),
                  sample(r, "δd", "NINFO", {3.6, 1.8},
                         [](const Instant& in) { return in.demanded_rudder_deg; })};
@@ -79,19 +82,22 @@ PlotSpec rudder_spec(const SimResult& r) {
 
 PlotSpec range_like_spec(const SimResult& r, PlotKind kind) {
   PlotSpec spec;
-  spec.y_label = kind == PlotKind::Range ? "RNG (m)" : "DCPA (m)";
+  // NM, as the data box of the charts writes RNG and CPA.
+  spec.y_label = kind == PlotKind::Range ? "RNG (NM)" : "DCPA (NM)";
+  spec.y_unit = "NM";
   spec.y_min_limit = 0.0;
   for (std::size_t i = 0; i < r.scenario.targets.size(); ++i) {
     const SeriesLook look = target_look(i);
     spec.series.push_back(
         sample(r, r.scenario.targets[i].name, look.token, look.dash_mm, [&](const Instant& in) {
           const TargetAssessment& a = in.decision.targets[i];
-          return kind == PlotKind::Range ? a.range_m : a.cpa.dcpa_m;
+          return m_to_nm(kind == PlotKind::Range ? a.range_m : a.cpa.dcpa_m);
         }));
     const TargetOutcome& o = r.outcomes[i];
     if (kind == PlotKind::Range && o.cpa_time_s && o.cpa_distance_m) {
-      spec.markers.push_back({*o.cpa_time_s, *o.cpa_distance_m,
-                              fmt::format("CPA {:.0f} m", *o.cpa_distance_m), look.token});
+      spec.markers.push_back({*o.cpa_time_s, m_to_nm(*o.cpa_distance_m),
+                              fmt::format("CPA {:.2f} NM", m_to_nm(*o.cpa_distance_m)),
+                              look.token});
     }
   }
   // The R line (one per distinct radius).
@@ -101,26 +107,45 @@ PlotSpec range_like_spec(const SimResult& r, PlotKind kind) {
       radii.push_back(t.radius_m);
   }
   for (double radius : radii)
-    spec.levels.push_back({radius, fmt::format("R = {:.0f} m", radius), "DNGHL"});
+    spec.levels.push_back(
+        {m_to_nm(radius), fmt::format("R = {:.2f} NM", m_to_nm(radius)), "DNGHL"});
   return spec;
 }
 
 PlotSpec tcpa_spec(const SimResult& r) {
   PlotSpec spec;
-  spec.y_label = "TCPA (s)";
-  // TCPA runs away when the relative speed is small; the range is capped, lines are clipped.
-  spec.y_min_limit = -300.0;
-  spec.y_max_limit = 900.0;
+  // Minutes, as the data box of the charts writes TCPA.
+  spec.y_label = "TCPA (min)";
+  spec.y_unit = "min";
+  // TCPA runs away when the relative speed is small; the range is capped, lines are clipped
+  // (and the plot says so at the axis).
+  spec.y_min_limit = -5.0;
+  spec.y_max_limit = 15.0;
   for (std::size_t i = 0; i < r.scenario.targets.size(); ++i) {
     const SeriesLook look = target_look(i);
     spec.series.push_back(
         sample(r, r.scenario.targets[i].name, look.token, look.dash_mm, [&](const Instant& in) {
           const ClosestApproach& c = in.decision.targets[i].cpa;
-          return c.defined ? c.tcpa_s : std::numeric_limits<double>::quiet_NaN();
+          return c.defined ? c.tcpa_s / 60.0 : std::numeric_limits<double>::quiet_NaN();
         }));
   }
   spec.levels.push_back({0.0, "CPA", "CHGRD"});
   return spec;
+}
+
+PlotSpec plot_spec(const SimResult& result, PlotKind kind) {
+  switch (kind) {
+    case PlotKind::Course:
+      return course_spec(result);
+    case PlotKind::Rudder:
+      return rudder_spec(result);
+    case PlotKind::Range:
+    case PlotKind::Dcpa:
+      return range_like_spec(result, kind);
+    case PlotKind::Tcpa:
+      break;
+  }
+  return tcpa_spec(result);
 }
 
 }  // namespace
@@ -147,25 +172,20 @@ DisplayList build_plot(const SimResult& result, PlotKind kind, const FigurePrese
                        std::span<const KeyFrame> frames, const ChartStyle& base_style,
                        const TextMetrics* metrics) {
   VOCHART_CHECK(!result.instants.empty(), "a plot needs a run with instants");
+  const ChartStyle style = base_style.scaled(preset.scale);
+  const TextMetrics& m = metrics ? *metrics : default_text_metrics();
   PlotSpec spec;
-  switch (kind) {
-    case PlotKind::Course:
-      spec = course_spec(result);
-      break;
-    case PlotKind::Rudder:
-      spec = rudder_spec(result);
-      break;
-    case PlotKind::Range:
-    case PlotKind::Dcpa:
-      spec = range_like_spec(result, kind);
-      break;
-    case PlotKind::Tcpa:
-      spec = tcpa_spec(result);
-      break;
+  double tick_column_mm = 0.0;
+  for (PlotKind k : kKinds) {
+    PlotSpec s = plot_spec(result, k);
+    tick_column_mm = std::max(tick_column_mm, y_tick_width_mm(s, style, m));
+    if (k == kind) spec = std::move(s);
   }
   for (const KeyFrame& f : frames) spec.keyframes.emplace_back(f.t_s, f.label);
-  return draw_plot(spec, preset.plot_width_mm, preset.plot_height_mm,
-                   base_style.scaled(preset.scale), metrics ? *metrics : default_text_metrics());
+  DisplayList out =
+      draw_plot(spec, preset.plot_width_mm, preset.plot_height_mm, style, m, tick_column_mm);
+  out.png_dpi = preset.png_dpi;
+  return out;
 }
 
 }  // namespace vochart::chart

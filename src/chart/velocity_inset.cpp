@@ -81,7 +81,7 @@ void draw_velocity_inset(const FrameContext& c, const RectMm& box) {
       const double reach = 3.0 * (plot.width_mm + plot.height_mm);
       const PointMm l = offset(apex, page_direction(axis_deg - alpha), reach);
       const PointMm r = offset(apex, page_direction(axis_deg + alpha), reach);
-      const std::string& token = a.conflict ? st.danger : st.neutral;
+      const std::string& token = a.conflict ? st.cone_danger : st.cone_clear;
       auto cone = clip_polygon({apex, l, r}, plot);
       if (!cone.empty())
         c.add(Layer::FurnitureContent, "inset:vo:" + name,

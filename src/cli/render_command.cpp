@@ -65,7 +65,9 @@ CLI::App* add_render_subcommand(CLI::App& app, RenderCommandOptions& o) {
                   "auto (the run's key frames) or times in seconds, T1,T2,...");
   cmd->add_option("--format", o.formats, "Comma-separated: png, svg, pdf (default: all three)");
   cmd->add_option("--palette", o.palette, "day, dusk, night or print (default: day)");
-  cmd->add_option("--dpi", o.dpi, "PNG resolution (default 127: key frames 1600x1200 px)");
+  cmd->add_option("--dpi", o.dpi,
+                  "PNG resolution (default: key frames 127, 1600x1200 px; composite and plots "
+                  "300 for single, double and print-sized WxHmm, else 127)");
   cmd->add_option("--size", o.size,
                   "Composite and plots: single (85 mm), double (175 mm), slide (16:9) or WxHmm");
   cmd->add_option("--png-compression", o.png_compression, "fast (default) or max");
@@ -85,8 +87,8 @@ int run_render(const RenderCommandOptions& o) {
   s.output_dir = o.output_dir;
   s.formats = pipeline::parse_figure_formats(o.formats);
   s.render.palette = chart::palette(o.palette).name();
-  if (!(o.dpi >= 10.0 && o.dpi <= 2400.0))
-    throw InputError(fmt::format("--dpi {} is out of range (10 to 2400)", o.dpi));
+  if (o.dpi && !(*o.dpi >= 10.0 && *o.dpi <= 2400.0))
+    throw InputError(fmt::format("--dpi {} is out of range (10 to 2400)", *o.dpi));
   s.render.dpi = o.dpi;
   if (o.png_compression == "max")
     s.render.png = image::PngCompression::Max;

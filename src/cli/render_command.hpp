@@ -17,7 +17,9 @@ struct RenderCommandOptions {
   std::string frames = "auto";  ///< "auto" (the run's key frames) or "T1,T2,..." seconds
   std::string formats = "png,svg,pdf";
   std::string palette = "day";
-  double dpi = 127.0;                    ///< PNG; 127 DPI gives key frames of 1600 × 1200 px
+  /// PNG; unset: key frames at 127 DPI (1600 × 1200 px), the composite and plots at their
+  /// preset's (300 for single, double and print-sized WxHmm).
+  std::optional<double> dpi;
   std::string size = "double";           ///< composite and plots: single, double, slide, WxHmm
   std::string png_compression = "fast";  ///< fast or max
   bool spacetime = false;                ///< also write spacetime.png (the 3D view)

@@ -2,6 +2,8 @@
 
 #include <isa-l/crc.h>
 
+#include <cmath>
+
 #include "vochart/core/check.hpp"
 
 namespace vochart::image {
@@ -45,6 +47,17 @@ std::string png_ihdr(int width_px, int height_px) {
   ihdr.push_back(2);     // colour type: RGB
   ihdr.append(3, '\0');  // compression (deflate), filter method 0, no interlace
   return ihdr;
+}
+
+std::string png_phys(double dpi) {
+  const double per_metre = std::round(dpi / 0.0254);
+  VOCHART_CHECK(dpi > 0.0 && per_metre >= 1.0 && per_metre <= 4294967295.0,
+                "a PNG resolution must be positive and fit 32 bits, got " + std::to_string(dpi));
+  std::string phys;
+  put_be32(phys, static_cast<std::uint32_t>(per_metre));
+  put_be32(phys, static_cast<std::uint32_t>(per_metre));
+  phys.push_back(1);  // unit: metre
+  return phys;
 }
 
 }  // namespace vochart::image

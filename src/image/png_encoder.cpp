@@ -107,18 +107,21 @@ std::string png_image_data(const Raster& raster, PngCompression compression) {
   return png_image_data(raster.view(), compression);
 }
 
-std::string encode_png(const ImageView& image, PngCompression compression) {
+std::string encode_png(const ImageView& image, PngCompression compression,
+                       std::optional<double> dpi) {
   const std::string_view zlib = as_chars(compress(image, compression));
   std::string png(kPngSignature);
-  png.reserve(png.size() + 25 + zlib.size() + 12 + 12);
+  png.reserve(png.size() + 25 + 21 + zlib.size() + 12 + 12);
   append_png_chunk(png, "IHDR", png_ihdr(image.width_px, image.height_px));
+  if (dpi) append_png_chunk(png, "pHYs", png_phys(*dpi));
   append_png_chunk(png, "IDAT", zlib);
   append_png_chunk(png, "IEND", "");
   return png;
 }
 
-std::string encode_png(const Raster& raster, PngCompression compression) {
-  return encode_png(raster.view(), compression);
+std::string encode_png(const Raster& raster, PngCompression compression,
+                       std::optional<double> dpi) {
+  return encode_png(raster.view(), compression, dpi);
 }
 
 }  // namespace vochart::image

@@ -19,7 +19,7 @@ void fill_and_stroke(cairo_t* cr, const chart::Palette& palette,
                      const std::optional<chart::FillStyle>& fill,
                      const std::optional<chart::StrokeStyle>& stroke) {
   if (fill) {
-    set_colour(cr, palette, fill->token, fill->opacity);
+    set_colour(cr, palette, fill->token, palette.fill_opacity(fill->token, fill->opacity));
     if (stroke)
       cairo_fill_preserve(cr);
     else

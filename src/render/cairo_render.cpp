@@ -17,7 +17,7 @@ namespace vochart::render {
 
 namespace {
 
-constexpr double kPointsPerMm = 72.0 / 25.4;
+using chart::kPointsPerMm;
 
 struct SurfaceDeleter {
   void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
@@ -131,7 +131,7 @@ image::Raster rasterize(const chart::DisplayList& list, const chart::Palette& pa
 
 std::string render_png(const chart::DisplayList& list, const chart::Palette& palette, double dpi,
                        image::PngCompression compression) {
-  return image::encode_png(paint_image(list, palette, dpi), compression);
+  return image::encode_png(paint_image(list, palette, dpi), compression, dpi);
 }
 
 std::string render_svg(const chart::DisplayList& list, const chart::Palette& palette) {
@@ -165,7 +165,7 @@ std::string render(const chart::DisplayList& list, ImageFormat format,
   const chart::Palette& palette = chart::palette(options.palette);
   switch (format) {
     case ImageFormat::Png:
-      return render_png(list, palette, options.dpi, options.png);
+      return render_png(list, palette, options.dpi.value_or(list.png_dpi), options.png);
     case ImageFormat::Svg:
       return render_svg(list, palette);
     case ImageFormat::Pdf:

@@ -194,7 +194,7 @@ TEST_CASE("targets in conflict are red and larger, the others ARPAT", "[chart][s
         CHECK(s.stroke.token == (conflict ? "DNGHL" : "ARPAT"));
         CHECK(s.size_mm == (conflict ? style.dangerous_target_mm : style.target_mm));
         const auto cone = test::shapes_of<Path>(list, "cone:" + name);
-        if (!cone.empty()) CHECK(cone[0]->fill->token == (conflict ? "DNGHL" : "CHGRF"));
+        if (!cone.empty()) CHECK(cone[0]->fill->token == (conflict ? "CONED" : "CONEC"));
         (conflict ? dangerous : safe) += 1;
       }
     }

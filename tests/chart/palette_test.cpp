@@ -1,7 +1,9 @@
 #include "vochart/chart/palette.hpp"
 
+#include <algorithm>
 #include <array>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -31,7 +33,8 @@ TEST_CASE("every palette token of the data files is present, with its colour, in
           "[chart][palette]") {
   std::set<std::string> tokens;
   std::map<std::string, std::map<std::string, std::string>> colours;
-  for (const char* file : {"data/s52-palettes.json", "data/print-palette.json"}) {
+  for (const char* file :
+       {"data/s52-palettes.json", "data/print-palette.json", "data/figure-tokens.json"}) {
     const nlohmann::json data = read_json(file);
     for (const auto& palette_entry : data.at("palettes").items()) {
       for (const auto& token_entry : palette_entry.value().items()) {
@@ -40,7 +43,7 @@ TEST_CASE("every palette token of the data files is present, with its colour, in
       }
     }
   }
-  REQUIRE(tokens.size() == 67);
+  REQUIRE(tokens.size() == 67 + 3);  // the S-52 colour profile's and PAPER, CONEC, CONED
   const std::vector<std::string> names = palette_names();
   REQUIRE(std::set<std::string>(names.begin(), names.end()) ==
           std::set<std::string>{"day", "dusk", "night", "print"});
@@ -114,4 +117,99 @@ TEST_CASE("the print palette keeps danger, admissible and targets apart in greys
   CHECK(std::abs(danger - admissible) > 40.0);
   CHECK(std::abs(target - admissible) > 40.0);
   CHECK(paper - std::max({danger, admissible, target}) > 40.0);
+}
+
+namespace {
+
+// WCAG 2.x relative luminance and contrast ratio of two sRGB colours.
+double relative_luminance(Rgb c) {
+  auto lin = [](std::uint8_t v) {
+    const double s = v / 255.0;
+    return s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4);
+  };
+  return 0.2126 * lin(c.r) + 0.7152 * lin(c.g) + 0.0722 * lin(c.b);
+}
+double contrast_ratio(Rgb a, Rgb b) {
+  const double la = relative_luminance(a), lb = relative_luminance(b);
+  return (std::max(la, lb) + 0.05) / (std::min(la, lb) + 0.05);
+}
+Rgb over(Rgb top, double alpha, Rgb under) {
+  auto mix = [&](std::uint8_t t, std::uint8_t u) {
+    return static_cast<std::uint8_t>(std::lround(alpha * t + (1.0 - alpha) * u));
+  };
+  return {mix(top.r, under.r), mix(top.g, under.g), mix(top.b, under.b)};
+}
+
+}  // namespace
+
+TEST_CASE("the contrast ratio is WCAG's: 21 for black on white, 1 for equal colours",
+          "[chart][palette]") {
+  CHECK_THAT(contrast_ratio({0, 0, 0}, {255, 255, 255}), Catch::Matchers::WithinAbs(21.0, 1e-9));
+  CHECK_THAT(contrast_ratio({118, 140, 151}, {118, 140, 151}), Catch::Matchers::WithinAbs(1.0, 0));
+  // WCAG's example: #777777 on white is about 4.48.
+  CHECK_THAT(contrast_ratio({0x77, 0x77, 0x77}, {255, 255, 255}),
+             Catch::Matchers::WithinAbs(4.48, 0.01));
+}
+
+TEST_CASE("collision cones keep a contrast against the sea in every palette, as drawn",
+          "[chart][palette]") {
+  // The thresholds of docs/chart-conventions.md "Figure tokens": fills at least 1.2:1 (the day
+  // palette's clear-cone tint); outlines 2.5:1, but at most two thirds of the best any colour of the
+  // palette reaches on its sea (the S-52 night palette keeps every colour under 2.0:1).
+  const SimResult& run = test::paper_run(1);
+  for (const std::string& name : palette_names()) {
+    const Palette& p = palette(name);
+    const Rgb sea = p.colour("DEPDW");
+    double best = 1.0;
+    for (const std::string& token : p.tokens())
+      best = std::max(best, contrast_ratio(p.colour(token), sea));
+    const double outline_threshold = std::min(2.5, best * 2.0 / 3.0);
+    int fills = 0, outlines = 0;
+    for (const KeyFrame& f : run.keyframes) {
+      const DisplayList frame = build_keyframe(run, f);
+      for (const Item& item : frame.items) {
+        const bool cone = item.role.starts_with("cone:");
+        const bool edge = item.role.starts_with("cone-edge:");
+        if (!cone && !edge) continue;
+        const auto& path = std::get<Path>(item.shape);
+        INFO(name << " frame " << f.label << " " << item.role);
+        if (cone) {
+          REQUIRE(path.fill);
+          const Rgb drawn = over(p.colour(path.fill->token),
+                                 p.fill_opacity(path.fill->token, path.fill->opacity), sea);
+          CHECK(contrast_ratio(drawn, sea) >= 1.2);
+          ++fills;
+        } else {
+          REQUIRE(path.stroke);
+          CHECK(contrast_ratio(over(p.colour(path.stroke->token), path.stroke->opacity, sea),
+                               sea) >= outline_threshold);
+          ++outlines;
+        }
+      }
+    }
+    CHECK(fills >= 4);
+    CHECK(outlines >= 8);
+  }
+}
+
+TEST_CASE("cone colours are S-52 colours of their palette, plot paper is white by day",
+          "[chart][palette]") {
+  for (const char* name : {"day", "dusk", "night"}) {
+    const Palette& p = palette(name);
+    for (const char* figure_token : {"CONEC", "CONED"}) {
+      bool found = false;
+      for (const std::string& token : p.tokens()) {
+        found = found || (token != "CONEC" && token != "CONED" && token != "PAPER" &&
+                          p.colour(token) == p.colour(figure_token));
+      }
+      INFO(name << " " << figure_token);
+      CHECK(found);
+    }
+  }
+  CHECK(palette("day").colour("PAPER") == Rgb{255, 255, 255});
+  CHECK(palette("print").colour("PAPER") == Rgb{255, 255, 255});
+  CHECK(palette("night").colour("PAPER") == palette("night").colour("UIBCK"));
+  // At night a 25 % tint cannot be seen on the black sea: the palette raises the cone fills.
+  CHECK(palette("night").fill_opacity("CONEC", 0.25) > 0.25);
+  CHECK(palette("day").fill_opacity("CONEC", 0.25) == 0.25);
 }

@@ -16,10 +16,14 @@ TEST_CASE("figure presets are data: journal widths, a 16:9 slide and WxHmm", "[c
   const FigurePreset slide = figure_preset("slide");
   CHECK_THAT(slide.composite_width_mm / slide.composite_height_mm,
              Catch::Matchers::WithinAbs(16.0 / 9.0, 0.01));
-  const FigurePreset custom = figure_preset("160x120mm");
-  CHECK(custom.composite_width_mm == 160.0);
+  const FigurePreset custom = figure_preset("240x120mm");
+  CHECK(custom.composite_width_mm == 240.0);
   CHECK(custom.composite_height_mm == 120.0);
-  CHECK_THAT(custom.scale, Catch::Matchers::WithinAbs(0.5, 1e-12));
+  CHECK_THAT(custom.scale, Catch::Matchers::WithinAbs(0.75, 1e-12));
+  CHECK(custom.png_dpi == kPrintDpi);  // scaled down from display size: a print figure
+  CHECK(figure_preset("400x300mm").png_dpi == kDefaultDpi);
+  // However narrow, a figure's text stays at 7 pt.
+  CHECK(figure_preset("60x40mm").scale == scale_for_text_pt(kMinPrintTextPt));
   CHECK_THROWS_AS(figure_preset("10x10mm"), InputError);
   CHECK_THROWS_AS(figure_preset("axbmm"), InputError);
   CHECK_THROWS_AS(figure_preset("huge"), InputError);
@@ -44,6 +48,7 @@ TEST_CASE(
   const FigurePreset single = figure_preset("single");
   CHECK_THAT(min_cap(build_composite(run, run.keyframes, single)),
              Catch::Matchers::WithinAbs(ChartStyle{}.text_mm * kCapHeightEm * single.scale, 1e-9));
+  CHECK(single.scale * ChartStyle{}.text_mm * kPointsPerMm >= kMinPrintTextPt - 1e-9);
 }
 
 TEST_CASE("symbols keep their size in millimetres and only the figure preset scales them",

@@ -119,7 +119,7 @@ TEST_CASE(
     "inside",
     "[render][png]") {
   const SimResult& run = test::paper_run(1);
-  for (const char* palette_name : {"day", "night", "print"}) {
+  for (const char* palette_name : {"day", "dusk", "night", "print"}) {
     const Palette& pal = palette(palette_name);
     int hot_cones = 0, cold_cones = 0;
     for (const KeyFrame& f : run.keyframes) {
@@ -145,7 +145,8 @@ TEST_CASE(
           offset(own.centre, page_direction(own.heading_deg + 135.0), own.size_mm / 2);
       const Pixel op = to_pixel(list, r, ring);
       CHECK(distance(colour_at(r, op), pal.colour("SHIPS")) <= 48);
-      // Each cone: DNGHL at transparency 2 while the course lies inside, CHGRF at 3 otherwise.
+      // Each cone: CONED at transparency 2 while the course lies inside, CONEC at 3 otherwise,
+      // each raised to the palette's least fill opacity.
       const Decision& dec = run.instants[f.instant].decision;
       for (std::size_t i = 0; i < dec.targets.size(); ++i) {
         const std::string role = "cone:" + run.scenario.targets[i].name;
@@ -154,8 +155,9 @@ TEST_CASE(
         const auto p = free_point_in(list, *cones[0], role);
         if (!p) continue;
         const bool hot = dec.targets[i].conflict;
-        const Rgb expected = hot ? blend(pal.colour("DNGHL"), 0.5, pal.colour("DEPDW"))
-                                 : blend(pal.colour("CHGRF"), 0.25, pal.colour("DEPDW"));
+        const Rgb expected =
+            hot ? blend(pal.colour("CONED"), pal.fill_opacity("CONED", 0.5), pal.colour("DEPDW"))
+                : blend(pal.colour("CONEC"), pal.fill_opacity("CONEC", 0.25), pal.colour("DEPDW"));
         const Pixel px = to_pixel(list, r, *p);
         INFO(role << " at " << p->x_mm << ", " << p->y_mm << " mm");
         CHECK(distance(colour_at(r, px), expected) <= 2);

@@ -132,6 +132,9 @@ struct DisplayList {
   double width_mm = 0.0;
   double height_mm = 0.0;
   std::string background_token = "UIBCK";
+  /// The PNG resolution this figure is meant for when the caller names none: display figures
+  /// 127 DPI (chart::kDefaultDpi), print presets' figures 300 (chart::kPrintDpi).
+  double png_dpi = 127.0;
   std::vector<Item> items;
 
   void add(Layer layer, std::string role, Shape shape);

@@ -21,6 +21,8 @@ std::span<const PlotKind> all_plot_kinds();
 const char* plot_kind_name(PlotKind kind);
 
 /// One plot on a preset.plot_width_mm × preset.plot_height_mm page, sizes scaled by preset.scale.
+/// Every plot of a run on one preset has the same axes box: the tick column is the widest over
+/// all kinds. Units are the charts': ranges and CPAs in NM, TCPA in min, time in s.
 DisplayList build_plot(const SimResult& result, PlotKind kind, const FigurePreset& preset,
                        std::span<const KeyFrame> frames, const ChartStyle& base_style = {},
                        const TextMetrics* metrics = nullptr);
@@ -46,18 +48,23 @@ struct PlotLevel {
 };
 struct PlotSpec {
   std::string y_label;  ///< with unit, e.g. "ψ (°)"; printed above the axis, unrotated
+  std::string y_unit;   ///< the unit of y_label alone ("min"), for the notes on clipped values
   std::string x_label = "t (s)";
   std::vector<PlotSeries> series;
   std::vector<PlotMarker> markers;
   std::vector<PlotLevel> levels;
   std::vector<std::pair<double, char>> keyframes;  ///< instant and label
-  double y_min_limit = -1e300;                     ///< the y range never goes below / above these
-  double y_max_limit = 1e300;
-  bool courses = false;  ///< tick labels as courses 000…359
+  double y_min_limit = -1e300;  ///< the y range never goes below / above these; values beyond
+  double y_max_limit = 1e300;   ///< are clipped at the axis, and a note there says so
+  bool courses = false;         ///< tick labels as courses 000…359
 };
 
-/// Lays out a plot on a page of the given size.
+/// Lays out a plot on a page of the given size. The y tick labels take a column at least
+/// `tick_column_mm` wide, so that plots drawn with the same column share their axes box.
 DisplayList draw_plot(const PlotSpec& spec, double width_mm, double height_mm,
-                      const ChartStyle& style, const TextMetrics& metrics);
+                      const ChartStyle& style, const TextMetrics& metrics,
+                      double tick_column_mm = 0.0);
+/// The width of the widest y tick label `draw_plot` would write for `spec`.
+double y_tick_width_mm(const PlotSpec& spec, const ChartStyle& style, const TextMetrics& metrics);
 
 }  // namespace vochart::chart

@@ -51,6 +51,9 @@ struct ChartStyle {
   std::string target = "ARPAT";
   std::string danger = "DNGHL";
   std::string neutral = "CHGRF";
+  std::string cone_clear = "CONEC";   ///< figure tokens: S-52 colours chosen per palette to keep
+  std::string cone_danger = "CONED";  ///< a contrast on the sea (docs/chart-conventions.md)
+  std::string paper = "PAPER";        ///< plots' page: white in day and print
   std::string circle = "CHGRD";
   std::string admissible = "UINFG";
   std::string mariner = "NINFO";
@@ -76,6 +79,7 @@ struct FigurePreset {
   double plot_height_mm = 70.0;
   bool panel_inset = true;  ///< composite panels carry a small velocity inset
   bool fit_height = false;  ///< the composite's height follows the encounter's aspect (journals)
+  double png_dpi = 127.0;   ///< default PNG resolution of the composite and plots (print: 300)
 };
 
 /// Key frames on their own: a 320 × 240 mm page, the size of a 1600 × 1200 display at
@@ -83,11 +87,20 @@ struct FigurePreset {
 inline constexpr double kKeyFrameWidthMm = 320.0;
 inline constexpr double kKeyFrameHeightMm = 240.0;
 inline constexpr double kDefaultDpi = 127.0;
+/// PNG resolution of the print presets' figures (journals ask 300 DPI for line art with text).
+inline constexpr double kPrintDpi = 300.0;
+inline constexpr double kPointsPerMm = 72.0 / 25.4;
+/// The smallest text of a print figure, in points (journals ask at least 7 pt).
+inline constexpr double kMinPrintTextPt = 7.0;
 
-/// `single` (85 mm journal column, scale 0.45: 6 pt text), `double` (175 mm, scale 0.55:
-/// 7.5 pt), `slide` (338.7 × 190.5 mm 16:9, scale 1), or "WxHmm" (e.g. "120x90mm", W 40 to
-/// 2000, H 30 to 2000) with scale = clamp(W / 320, 0.45, 1). Throws InputError naming `option`
-/// for anything else.
+/// The preset scale that makes the style's text `text_pt` points high (font size).
+double scale_for_text_pt(double text_pt);
+
+/// `single` (85 mm journal column, text 7 pt), `double` (175 mm, text 8 pt), both with PNGs at
+/// 300 DPI; `slide` (338.7 × 190.5 mm 16:9, scale 1, 127 DPI); or "WxHmm" (e.g. "120x90mm",
+/// W 40 to 2000, H 30 to 2000) with scale = W / 320 but never under 7 pt text nor over 1, at
+/// 300 DPI when it scales text down (a print figure), else 127. Throws InputError naming
+/// `option` for anything else.
 FigurePreset figure_preset(std::string_view name, std::string_view option = "--size");
 
 }  // namespace vochart::chart

@@ -26,4 +26,8 @@ void append_png_chunk(std::string& out, std::string_view type, std::string_view 
 /// PreconditionError unless both sides are 1 to 2^31 − 1.
 std::string png_ihdr(int width_px, int height_px);
 
+/// The 9 data bytes of a pHYs chunk (PNG 11.3.5.3): `dpi` as pixels per metre, both axes, unit
+/// metre. PreconditionError unless dpi is positive and the count fits 32 bits.
+std::string png_phys(double dpi);
+
 }  // namespace vochart::image

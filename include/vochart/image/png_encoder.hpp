@@ -2,6 +2,7 @@
 // PNG encoding of opaque 8-bit RGB images, from a Raster or straight from a backend's memory
 // (an ImageView), so that a Cairo surface or a GL framebuffer needs no intermediate copy.
 
+#include <optional>
 #include <string>
 
 #include "vochart/image/raster.hpp"
@@ -20,8 +21,11 @@ std::string png_image_data(const ImageView& image,
                            PngCompression compression = PngCompression::Fast);
 std::string png_image_data(const Raster& raster, PngCompression compression = PngCompression::Fast);
 
-/// A whole PNG file (signature, IHDR, one IDAT, IEND), 8-bit RGB.
-std::string encode_png(const ImageView& image, PngCompression compression = PngCompression::Fast);
-std::string encode_png(const Raster& raster, PngCompression compression = PngCompression::Fast);
+/// A whole PNG file (signature, IHDR, one IDAT, IEND), 8-bit RGB; with `dpi`, a pHYs chunk
+/// before the IDAT records the resolution, so a word processor places the figure at its size.
+std::string encode_png(const ImageView& image, PngCompression compression = PngCompression::Fast,
+                       std::optional<double> dpi = std::nullopt);
+std::string encode_png(const Raster& raster, PngCompression compression = PngCompression::Fast,
+                       std::optional<double> dpi = std::nullopt);
 
 }  // namespace vochart::image

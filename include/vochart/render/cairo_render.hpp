@@ -4,6 +4,7 @@
 // image library's. Output is deterministic: the same display list and options give the same
 // bytes (PDF dates fixed, SVG ids renumbered per document).
 
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -19,7 +20,8 @@ namespace vochart::render {
 
 struct RenderOptions {
   std::string palette = "day";
-  double dpi = chart::kDefaultDpi;  ///< PNG only; SVG and PDF are vector, 1 mm = 2.8346 pt
+  /// PNG only; SVG and PDF are vector, 1 mm = 2.8346 pt. Unset: the figure's own (png_dpi).
+  std::optional<double> dpi;
   image::PngCompression png = image::PngCompression::Fast;
 };
 
