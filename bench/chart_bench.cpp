@@ -5,6 +5,7 @@
 #include <string>
 #include <thread>
 
+#include "vochart/chart/composite.hpp"
 #include "vochart/chart/keyframe_chart.hpp"
 #include "vochart/image/png_encoder.hpp"
 #include "vochart/io/scenario_loader.hpp"
@@ -51,6 +52,18 @@ void BM_ChartKeyFramePngMaxCompression(benchmark::State& state) {
   key_frame_png(state, image::PngCompression::Max);
 }
 BENCHMARK(BM_ChartKeyFramePngMaxCompression)->Unit(benchmark::kMillisecond);
+
+// The single-column composite at its preset's 300 DPI (1004 px wide): built, drawn, encoded.
+void BM_ChartCompositeSinglePng300Dpi(benchmark::State& state) {
+  const SimResult& run = scenario1();
+  const chart::Palette& day = chart::palette("day");
+  const chart::FigurePreset single = chart::figure_preset("single");
+  for (auto _ : state) {
+    const chart::DisplayList list = chart::build_composite(run, run.keyframes, single);
+    benchmark::DoNotOptimize(render::render_png(list, day, list.png_dpi));
+  }
+}
+BENCHMARK(BM_ChartCompositeSinglePng300Dpi)->Unit(benchmark::kMillisecond);
 
 void BM_ChartKeyFrameSvg(benchmark::State& state) {
   const SimResult& run = scenario1();

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Re-approves the golden SVGs in tests/golden/ after an intended change to the charts:
-# rewrites them from the current build, then shows what changed. Look at the new files
-# (e.g. open them in a browser) before committing them.
+# Re-approves the golden SVGs and the golden PNG in tests/golden/ after an intended change to the
+# charts: rewrites them from the current build, then shows what changed. Look at the new files
+# (open each changed figure at full size) before committing them.
 #   scripts/approve-goldens.sh [BUILD_DIR]   (default: build/dev)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
