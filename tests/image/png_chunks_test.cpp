@@ -6,6 +6,7 @@
 
 #include "support/png_decode.hpp"
 #include "vochart/core/check.hpp"
+#include "vochart/image/png_encoder.hpp"
 
 using namespace vochart;
 using namespace std::string_view_literals;
@@ -64,4 +65,24 @@ TEST_CASE("the header describes an 8-bit RGB image of the size asked for", "[ima
   CHECK(ihdr == std::string("\0\0\x06\x40\0\0\x04\xB0\x08\x02\0\0\0", 13));
   CHECK_THROWS_AS(image::png_ihdr(0, 10), PreconditionError);
   CHECK_THROWS_AS(image::png_ihdr(10, -1), PreconditionError);
+}
+
+TEST_CASE("pHYs holds the resolution as pixels per metre on both axes, unit metre",
+          "[image][png]") {
+  const std::string phys = image::png_phys(300.0);
+  REQUIRE(phys.size() == 9);
+  CHECK(test::be32(phys, 0) == 11811);
+  CHECK(test::be32(phys, 4) == 11811);
+  CHECK(phys[8] == 1);
+  CHECK(test::be32(image::png_phys(127.0), 0) == 5000);
+  CHECK_THROWS_AS(image::png_phys(0.0), PreconditionError);
+  CHECK_THROWS_AS(image::png_phys(-72.0), PreconditionError);
+  // An encoded image carries it between IHDR and IDAT, where PNG wants it.
+  image::Raster r;
+  r.resize(3, 2);
+  r.fill({1, 2, 3});
+  const auto chunks = test::png_chunks(image::encode_png(r, image::PngCompression::Fast, 96.0));
+  REQUIRE(chunks.size() == 4);
+  CHECK(chunks[1].type == "pHYs");
+  CHECK(test::be32(chunks[1].data, 0) == 3780);
 }

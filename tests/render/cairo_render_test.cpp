@@ -234,3 +234,43 @@ TEST_CASE("an SVG is a complete document sized in points of the page's millimetr
   std::snprintf(width, sizeof width, "width=\"%fpt\"", list.width_mm * 72.0 / 25.4);
   CHECK(svg.find(width) != std::string::npos);
 }
+
+TEST_CASE("print presets' PNGs are 300 DPI by default and say so in pHYs, key frames 127",
+          "[render][png]") {
+  const SimResult& run = test::paper_run(2);
+  // IHDR width and the pHYs pixels per metre (0 when the file has none).
+  auto size_and_density = [](const std::string& png) {
+    std::uint32_t width = 0, per_metre = 0;
+    for (const test::PngChunk& c : test::png_chunks(png)) {
+      if (c.type == "IHDR") width = test::be32(c.data, 0);
+      if (c.type == "pHYs") {
+        CHECK(test::be32(c.data, 0) == test::be32(c.data, 4));
+        CHECK(c.data[8] == 1);  // unit: metre
+        per_metre = test::be32(c.data, 0);
+      }
+    }
+    return std::pair{width, per_metre};
+  };
+  const render::RenderOptions defaults;
+  const auto composite =
+      size_and_density(render::render(build_composite(run, run.keyframes, figure_preset("single")),
+                                      render::ImageFormat::Png, defaults));
+  CHECK(composite.first >= 1000);
+  CHECK(composite.first == static_cast<std::uint32_t>(render::pixels_for(85.0, 300.0)));
+  CHECK(composite.second == 11811);  // 300 / 0.0254, rounded
+  const auto plot = size_and_density(
+      render::render(build_plot(run, PlotKind::Tcpa, figure_preset("double"), run.keyframes),
+                     render::ImageFormat::Png, defaults));
+  CHECK(plot.first == static_cast<std::uint32_t>(render::pixels_for(175.0, 300.0)));
+  const auto frame = size_and_density(
+      render::render(build_keyframe(run, run.keyframes.at(0)), render::ImageFormat::Png, defaults));
+  CHECK(frame.first == 1600);
+  CHECK(frame.second == 5000);
+  render::RenderOptions explicit_dpi;
+  explicit_dpi.dpi = 150.0;
+  const auto chosen =
+      size_and_density(render::render(build_composite(run, run.keyframes, figure_preset("single")),
+                                      render::ImageFormat::Png, explicit_dpi));
+  CHECK(chosen.first == static_cast<std::uint32_t>(render::pixels_for(85.0, 150.0)));
+  CHECK(chosen.second == 5906);
+}
