@@ -154,8 +154,8 @@ TEST_CASE("the contrast ratio is WCAG's: 21 for black on white, 1 for equal colo
 TEST_CASE("collision cones keep a contrast against the sea in every palette, as drawn",
           "[chart][palette]") {
   // The thresholds of docs/chart-conventions.md "Figure tokens": fills at least 1.2:1 (the day
-  // palette's clear-cone tint); outlines 2.5:1, but at most two thirds of the best any colour of the
-  // palette reaches on its sea (the S-52 night palette keeps every colour under 2.0:1).
+  // palette's clear-cone tint); outlines 2.5:1, but at most two thirds of the best any colour of
+  // the palette reaches on its sea (the S-52 night palette keeps every colour under 2.0:1).
   const SimResult& run = test::paper_run(1);
   for (const std::string& name : palette_names()) {
     const Palette& p = palette(name);
