@@ -27,11 +27,12 @@ TEST_CASE("the replay frame at each key-frame instant is the key-frame figure by
         return x.instant == k.instant;
       });
       REQUIRE(f != frames.end());
+      const double dpi = anim::fit_dpi(size, chart::kKeyFrameWidthMm, chart::kKeyFrameHeightMm);
+      // The figure's PNG records its DPI (pHYs); the replay frame is encoded with the same.
       const std::string replay =
-          image::encode_png(anim::render_frame(anim::build_replay_frame(r, *f), day, size));
-      const std::string figure = render::render_png(
-          chart::build_keyframe(r, k), day,
-          anim::fit_dpi(size, chart::kKeyFrameWidthMm, chart::kKeyFrameHeightMm));
+          image::encode_png(anim::render_frame(anim::build_replay_frame(r, *f), day, size),
+                            image::PngCompression::Fast, dpi);
+      const std::string figure = render::render_png(chart::build_keyframe(r, k), day, dpi);
       CHECK(replay == figure);
     }
   }
