@@ -102,7 +102,7 @@ void draw_collision_cones(const FrameContext& c) {
       cone.push_back(q);
     }
     const bool hot = c.threat(i);
-    const std::string& token = hot ? st.danger : st.neutral;
+    const std::string& token = hot ? st.cone_danger : st.cone_clear;
     if (c.ignored(i)) {
       // Ignored by the decision (beyond the action range, standing on): an outline, no fill, so
       // that a target the own ship does not act on never reads as a conflict.

@@ -81,7 +81,7 @@ void draw_velocity_inset(const FrameContext& c, const RectMm& box) {
       const double reach = 3.0 * (plot.width_mm + plot.height_mm);
       const PointMm l = offset(apex, page_direction(axis_deg - alpha), reach);
       const PointMm r = offset(apex, page_direction(axis_deg + alpha), reach);
-      const std::string& token = c.threat(i) ? st.danger : st.neutral;
+      const std::string& token = c.threat(i) ? st.cone_danger : st.cone_clear;
       auto cone = clip_polygon({apex, l, r}, plot);
       // An ignored target's obstacle: its edges only (as on the chart).
       if (!cone.empty() && !c.ignored(i))

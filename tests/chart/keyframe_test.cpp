@@ -198,7 +198,7 @@ TEST_CASE("targets in conflict that the decision considers are red and larger, t
         const auto cone = test::shapes_of<Path>(list, "cone:" + name);
         // An ignored target's cone is an outline (truthful_frames_test checks those).
         if (!cone.empty() && a.considered)
-          CHECK(cone[0]->fill->token == (conflict ? "DNGHL" : "CHGRF"));
+          CHECK(cone[0]->fill->token == (conflict ? "CONED" : "CONEC"));
         (conflict ? dangerous : safe) += 1;
       }
     }

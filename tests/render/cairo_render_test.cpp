@@ -119,7 +119,7 @@ TEST_CASE(
     "inside",
     "[render][png]") {
   const SimResult& run = test::paper_run(1);
-  for (const char* palette_name : {"day", "night", "print"}) {
+  for (const char* palette_name : {"day", "dusk", "night", "print"}) {
     const Palette& pal = palette(palette_name);
     int hot_cones = 0, cold_cones = 0;
     for (const KeyFrame& f : run.keyframes) {
@@ -145,7 +145,8 @@ TEST_CASE(
           offset(own.centre, page_direction(own.heading_deg + 135.0), own.size_mm / 2);
       const Pixel op = to_pixel(list, r, ring);
       CHECK(distance(colour_at(r, op), pal.colour("SHIPS")) <= 48);
-      // Each cone: DNGHL at transparency 2 while the course lies inside, CHGRF at 3 otherwise.
+      // Each cone: CONED at transparency 2 while the course lies inside, CONEC at 3 otherwise,
+      // each raised to the palette's least fill opacity.
       const Decision& dec = run.instants[f.instant].decision;
       for (std::size_t i = 0; i < dec.targets.size(); ++i) {
         const std::string role = "cone:" + run.scenario.targets[i].name;
@@ -155,8 +156,9 @@ TEST_CASE(
         const auto p = free_point_in(list, *cones[0], role);
         if (!p) continue;
         const bool hot = dec.targets[i].conflict;
-        const Rgb expected = hot ? blend(pal.colour("DNGHL"), 0.5, pal.colour("DEPDW"))
-                                 : blend(pal.colour("CHGRF"), 0.25, pal.colour("DEPDW"));
+        const Rgb expected =
+            hot ? blend(pal.colour("CONED"), pal.fill_opacity("CONED", 0.5), pal.colour("DEPDW"))
+                : blend(pal.colour("CONEC"), pal.fill_opacity("CONEC", 0.25), pal.colour("DEPDW"));
         const Pixel px = to_pixel(list, r, *p);
         INFO(role << " at " << p->x_mm << ", " << p->y_mm << " mm");
         CHECK(distance(colour_at(r, px), expected) <= 2);
@@ -232,4 +234,44 @@ TEST_CASE("an SVG is a complete document sized in points of the page's millimetr
   char width[64];
   std::snprintf(width, sizeof width, "width=\"%fpt\"", list.width_mm * 72.0 / 25.4);
   CHECK(svg.find(width) != std::string::npos);
+}
+
+TEST_CASE("print presets' PNGs are 300 DPI by default and say so in pHYs, key frames 127",
+          "[render][png]") {
+  const SimResult& run = test::paper_run(2);
+  // IHDR width and the pHYs pixels per metre (0 when the file has none).
+  auto size_and_density = [](const std::string& png) {
+    std::uint32_t width = 0, per_metre = 0;
+    for (const test::PngChunk& c : test::png_chunks(png)) {
+      if (c.type == "IHDR") width = test::be32(c.data, 0);
+      if (c.type == "pHYs") {
+        CHECK(test::be32(c.data, 0) == test::be32(c.data, 4));
+        CHECK(c.data[8] == 1);  // unit: metre
+        per_metre = test::be32(c.data, 0);
+      }
+    }
+    return std::pair{width, per_metre};
+  };
+  const render::RenderOptions defaults;
+  const auto composite =
+      size_and_density(render::render(build_composite(run, run.keyframes, figure_preset("single")),
+                                      render::ImageFormat::Png, defaults));
+  CHECK(composite.first >= 1000);
+  CHECK(composite.first == static_cast<std::uint32_t>(render::pixels_for(85.0, 300.0)));
+  CHECK(composite.second == 11811);  // 300 / 0.0254, rounded
+  const auto plot = size_and_density(
+      render::render(build_plot(run, PlotKind::Tcpa, figure_preset("double"), run.keyframes),
+                     render::ImageFormat::Png, defaults));
+  CHECK(plot.first == static_cast<std::uint32_t>(render::pixels_for(175.0, 300.0)));
+  const auto frame = size_and_density(
+      render::render(build_keyframe(run, run.keyframes.at(0)), render::ImageFormat::Png, defaults));
+  CHECK(frame.first == 1600);
+  CHECK(frame.second == 5000);
+  render::RenderOptions explicit_dpi;
+  explicit_dpi.dpi = 150.0;
+  const auto chosen =
+      size_and_density(render::render(build_composite(run, run.keyframes, figure_preset("single")),
+                                      render::ImageFormat::Png, explicit_dpi));
+  CHECK(chosen.first == static_cast<std::uint32_t>(render::pixels_for(85.0, 150.0)));
+  CHECK(chosen.second == 5906);
 }
