@@ -65,7 +65,7 @@ void draw_action_range(const FrameContext& c) {
   std::vector<double> dash = st.dash_mm;
   for (double& d : dash) d *= 2.0;
   add_circle(c, Layer::Hazards, "action-range", c.page(c.own_position()),
-             *range_m * c.view.mm_per_m(), stroke(st.neutral, st.thin_mm, dash), std::nullopt);
+             *range_m * c.view.mm_per_m(), stroke(st.cone_clear, st.thin_mm, dash), std::nullopt);
 }
 
 std::string ignored_note(const TargetAssessment& a) {
@@ -108,7 +108,7 @@ void draw_collision_cones(const FrameContext& c) {
       // that a target the own ship does not act on never reads as a conflict.
       cone.push_back(own_page);
       c.add_clipped(Layer::Cones, "cone:" + c.target_name(i), cone,
-                    stroke(st.neutral, st.thin_mm, st.dot_mm));
+                    stroke(st.cone_clear, st.thin_mm, st.dot_mm));
     } else if (auto clipped = clip_polygon(cone, c.view.area()); !clipped.empty()) {
       c.add(Layer::Cones, "cone:" + c.target_name(i),
             Path{std::move(clipped), true, std::nullopt, fill(token, hot ? 2 : 3)});

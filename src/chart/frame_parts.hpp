@@ -99,6 +99,8 @@ struct LegendContent {
 };
 /// The legend of a figure showing `frames` of `result`.
 LegendContent legend_content(const SimResult& result, std::span<const KeyFrame> frames);
+/// The legend of a figure that may show any instant of `result` (a replay).
+LegendContent legend_content_of_run(const SimResult& result);
 /// The legend: entries in rows and columns filling `box`.
 void draw_legend(DisplayList& out, const RectMm& box, const ChartStyle& style,
                  const TextMetrics& metrics, const LegendContent& content,

@@ -177,10 +177,61 @@ RectMm keyframe_chart_area() {
   return {edge, edge, kKeyFrameWidthMm - kSidebarMm - 3 * edge, kKeyFrameHeightMm - 2 * edge};
 }
 
+// The boxes of build_keyframe's page: the chart on the left; on the right the velocity inset,
+// the data box and the legend. When the three do not fit (many targets), the inset gives up
+// height down to kMinInsetMm and then the legend becomes a strip under the chart.
+struct PageLayout {
+  RectMm chart, inset, legend;
+  double data_h = 0.0;
+  bool legend_in_sidebar = true;
+  LegendContent legend_shows;
+};
+
+// For one key frame, or with `frame` null for every frame of a replay alike: then the data box
+// has room for the most rows and the legend for every entry the run ever shows, so that the
+// chart does not move from frame to frame.
+PageLayout page_layout(const SimResult& result, const KeyFrame* frame, const ChartStyle& style,
+                       const TextMetrics& metrics) {
+  constexpr double kMinInsetMm = 40.0;
+  const double edge = kPageEdgeMm;
+  const double sidebar_mm = kSidebarMm;
+  const double side_x = kKeyFrameWidthMm - sidebar_mm - edge;
+  PageLayout out;
+  int rows = 0;
+  if (frame) {
+    rows = data_box_rows(result.instants.at(frame->instant).decision);
+    const KeyFrame frames[] = {*frame};
+    out.legend_shows = legend_content(result, frames);
+  } else {
+    for (const Instant& in : result.instants) rows = std::max(rows, data_box_rows(in.decision));
+    out.legend_shows = legend_content_of_run(result);
+  }
+  const double line = 1.3 * style.text_mm;
+  out.data_h = rows * line + line * 0.6;
+  const double legend_h = legend_height_mm(sidebar_mm, style, metrics, out.legend_shows);
+  const double room = kKeyFrameHeightMm - 4 * edge - out.data_h;
+  out.legend_in_sidebar = room - legend_h >= kMinInsetMm;
+  const double inset_side =
+      std::clamp(out.legend_in_sidebar ? room - legend_h : room, kMinInsetMm, sidebar_mm);
+  out.chart = keyframe_chart_area();
+  out.legend = {side_x, 0.0, sidebar_mm, legend_h};
+  if (!out.legend_in_sidebar) {
+    out.legend.x_mm = edge;
+    out.legend.width_mm = out.chart.width_mm;
+    out.legend.height_mm = legend_height_mm(out.chart.width_mm, style, metrics, out.legend_shows);
+    out.chart.height_mm -= out.legend.height_mm + edge;
+    out.legend.y_mm = out.chart.bottom_mm() + edge;
+  }
+  out.inset = {side_x, edge, sidebar_mm, inset_side};
+  return out;
+}
+
 }  // namespace
 
 Viewport keyframe_viewport(const SimResult& result, const KeyFrameOptions& options) {
-  return chart_viewport(result, keyframe_chart_area(), options.style, options.fit_bounds);
+  const TextMetrics& metrics = options.metrics ? *options.metrics : default_text_metrics();
+  return chart_viewport(result, page_layout(result, nullptr, options.style, metrics).chart,
+                        options.style, options.fit_bounds);
 }
 
 bool draw_keyframe_panel(DisplayList& out, const RectMm& area, const SimResult& result,
@@ -211,35 +262,15 @@ DisplayList build_keyframe(const SimResult& result, const KeyFrame& frame,
   out.height_mm = kKeyFrameHeightMm;
   out.background_token = style.page;
 
-  // The chart on the left; on the right the velocity inset, the data box and the legend. When
-  // the three do not fit (many targets), the inset gives up height down to kMinInsetMm and then
-  // the legend becomes a strip under the chart.
+  // A replay (fit_bounds) lays every frame out alike: its chart does not move.
+  const PageLayout page =
+      page_layout(result, options.fit_bounds ? nullptr : &frame, style, metrics);
   const double edge = kPageEdgeMm;
-  const double sidebar_mm = kSidebarMm;
-  constexpr double kMinInsetMm = 40.0;
-  const double side_x = out.width_mm - sidebar_mm - edge;
-  const Decision& decision = result.instants.at(frame.instant).decision;
-  const double line = 1.3 * style.text_mm;
-  const double data_h = data_box_rows(decision) * line + line * 0.6;
-  const KeyFrame frames[] = {frame};
-  const LegendContent legend_shows = legend_content(result, frames);
-  const double legend_h = legend_height_mm(sidebar_mm, style, metrics, legend_shows);
-  const double room = out.height_mm - 4 * edge - data_h;
-  const bool legend_in_sidebar = room - legend_h >= kMinInsetMm;
-  const double inset_side =
-      std::clamp(legend_in_sidebar ? room - legend_h : room, kMinInsetMm, sidebar_mm);
-  RectMm chart = keyframe_chart_area();
-  RectMm legend{side_x, 0.0, sidebar_mm, legend_h};
-  if (!legend_in_sidebar) {
-    legend.x_mm = edge;
-    legend.width_mm = chart.width_mm;
-    legend.height_mm = legend_height_mm(chart.width_mm, style, metrics, legend_shows);
-    chart.height_mm -= legend.height_mm + edge;
-    legend.y_mm = chart.bottom_mm() + edge;
-  }
-  const RectMm inset{side_x, edge, sidebar_mm, inset_side};
+  const RectMm& chart = page.chart;
+  const RectMm& inset = page.inset;
+  RectMm legend = page.legend;
   draw_panel(out, chart, inset, false, result, frame, style, true, metrics, "", options.fit_bounds);
-  const RectMm data{side_x, inset.bottom_mm() + edge, sidebar_mm, data_h};
+  const RectMm data{inset.x_mm, inset.bottom_mm() + edge, inset.width_mm, page.data_h};
   {
     const Viewport view = chart_viewport(result, chart, style, options.fit_bounds);
     LabelPlacer unused(data, metrics);
@@ -247,8 +278,8 @@ DisplayList build_keyframe(const SimResult& result, const KeyFrame& frame,
                          unused, ""};
     draw_data_box(c, data);
   }
-  if (legend_in_sidebar) legend.y_mm = data.bottom_mm() + edge;
-  draw_legend(out, legend, style, metrics, legend_shows, "");
+  if (page.legend_in_sidebar) legend.y_mm = data.bottom_mm() + edge;
+  draw_legend(out, legend, style, metrics, page.legend_shows, "");
   out.sort_by_layer();
   return out;
 }

@@ -133,7 +133,7 @@ void draw_sample(DisplayList& out, const std::string& role, Sample s, const Rect
     case Sample::ConeIgnored: {
       const std::vector<PointMm> tri{
           left, {r.right_mm(), r.y_mm + 0.1 * h}, {r.right_mm(), r.bottom_mm() - 0.1 * h}, left};
-      path(tri, false, stroke(st.neutral, st.thin_mm, st.dot_mm), std::nullopt);
+      path(tri, false, stroke(st.cone_clear, st.thin_mm, st.dot_mm), std::nullopt);
       break;
     }
     case Sample::ActionRange: {
@@ -145,7 +145,7 @@ void draw_sample(DisplayList& out, const std::string& role, Sample s, const Rect
                   -13.0,
                   26.0,
                   false,
-                  stroke(st.neutral, st.thin_mm, dash),
+                  stroke(st.cone_clear, st.thin_mm, dash),
                   std::nullopt});
       break;
     }
@@ -210,18 +210,34 @@ void draw_legend(DisplayList& out, const RectMm& box, const ChartStyle& st,
   }
 }
 
-LegendContent legend_content(const SimResult& result, std::span<const KeyFrame> frames) {
+namespace {
+
+LegendContent legend_base(const SimResult& result) {
   LegendContent out;
   for (const TargetSpec& t : result.scenario.targets)
     out.any_static = out.any_static || t.is_static;
-  for (const KeyFrame& f : frames) {
-    const Decision& d = result.instants.at(f.instant).decision;
-    if (d.action_range_m) out.action_range_m = d.action_range_m;
-    for (const TargetAssessment& a : d.targets) {
-      out.beyond_range = out.beyond_range || a.ignored == Ignored::BeyondActionRange;
-      out.standing_on = out.standing_on || a.ignored == Ignored::StandOn;
-    }
+  return out;
+}
+
+void add_decision(LegendContent& out, const Decision& d) {
+  if (d.action_range_m) out.action_range_m = d.action_range_m;
+  for (const TargetAssessment& a : d.targets) {
+    out.beyond_range = out.beyond_range || a.ignored == Ignored::BeyondActionRange;
+    out.standing_on = out.standing_on || a.ignored == Ignored::StandOn;
   }
+}
+
+}  // namespace
+
+LegendContent legend_content(const SimResult& result, std::span<const KeyFrame> frames) {
+  LegendContent out = legend_base(result);
+  for (const KeyFrame& f : frames) add_decision(out, result.instants.at(f.instant).decision);
+  return out;
+}
+
+LegendContent legend_content_of_run(const SimResult& result) {
+  LegendContent out = legend_base(result);
+  for (const Instant& in : result.instants) add_decision(out, in.decision);
   return out;
 }
 

@@ -173,8 +173,8 @@ TEST_CASE("collision cones keep a contrast against the sea in every palette, as 
         if (!cone && !edge) continue;
         const auto& path = std::get<Path>(item.shape);
         INFO(name << " frame " << f.label << " " << item.role);
-        if (cone) {
-          REQUIRE(path.fill);
+        // A cone the decision ignored is an outline only (docs/chart-conventions.md): an edge.
+        if (cone && path.fill) {
           const Rgb drawn = over(p.colour(path.fill->token),
                                  p.fill_opacity(path.fill->token, path.fill->opacity), sea);
           CHECK(contrast_ratio(drawn, sea) >= 1.2);

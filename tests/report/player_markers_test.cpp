@@ -8,7 +8,9 @@
 
 #include "report_fixture.hpp"
 #include "vochart/core/check.hpp"
+#include "vochart/report/html_text.hpp"
 #include "vochart/report/player.hpp"
+#include "vochart/report/time_text.hpp"
 
 using namespace vochart;
 
@@ -73,8 +75,11 @@ TEST_CASE("each key frame is a mark on the player's timeline that seeks to its f
           Approx(static_cast<double>(p.markers[i].frame) / 180.0).margin(1e-4));
     CHECK(marks[i].top_em == Approx(1.2));  // far apart: one row
   }
-  CHECK(html.find("title=\"key frame (b) at t = 122.8 s: first action (frame at 125.0 s)\"") !=
-        std::string::npos);
+  // In the page's time format (docs/reports.md), number and unit bound by no-break spaces.
+  const std::string title =
+      "title=\"key frame (b) at t = " + report::bind_units(report::time_text(122.8)) +
+      ": first action (frame at " + report::bind_units(report::time_text(125.0)) + ")\"";
+  CHECK(html.find(title) != std::string::npos);
   CHECK(html.find("The marks (a), (b), (c) and (d) under the timeline are the key frames") !=
         std::string::npos);
   // The script's data: frames with times only, the marks with the frames they seek to.

@@ -1,7 +1,9 @@
 // How pages write numbers: each value kept on one line with its unit, every time in the one
 // format of docs/reports.md, on the pages of every shipped scenario and of generated encounters.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cctype>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -96,10 +98,13 @@ std::vector<std::string> stray_times(const std::string& text) {
 
 report::Player player_for(const SimResult& r) {
   report::Player p;
-  for (const KeyFrame& k : r.keyframes)
-    p.frames.push_back({k.t_s, k.label, "data:image/png;base64,AAAA"});
-  for (double t = 0.0; t <= r.scenario.duration_s; t += 60.0)
-    p.frames.push_back({t, '\0', "data:image/png;base64,AAAA"});
+  p.every_s = 60.0;
+  for (double t = 0.0; t <= r.scenario.duration_s; t += p.every_s)
+    p.frames.push_back({t, "data:image/png;base64,AAAA"});
+  for (const KeyFrame& k : r.keyframes) {
+    const auto nearest = static_cast<std::size_t>(std::lround(k.t_s / p.every_s));
+    p.markers.push_back({k.label, k.t_s, std::min(nearest, p.frames.size() - 1), k.reason});
+  }
   p.width_px = 64;
   p.height_px = 48;
   return p;
