@@ -8,7 +8,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 vochart=${1:-$root/build/dev/vochart}
 case_name=imazu-12
-t_s=1600   # both targets met: the paper's port turn and the colreg starboard turn and return
+t_s=1300   # both targets close: the paper's port turn, the colreg starboard turn astern of them
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 mkdir -p "$root/docs/figures"
