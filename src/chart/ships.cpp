@@ -119,10 +119,13 @@ std::vector<PointMm> ring_label_places(const FrameContext& c, double radius_mm) 
   std::vector<PointMm> out;
   const PointMm own = c.page(c.own_position());
   const RectMm inner = c.view.area().inflated(-2.0 * c.style.text_mm);
-  for (int k = 0; k < 36; ++k) {
-    const double deg = 45.0 + 90.0 * (k % 4) + 10.0 * (k / 4);
-    const PointMm p = offset(own, page_direction(deg), radius_mm);
-    if (inner.contains(p)) out.push_back(p);
+  // The four diagonals first, then each turned on by 10° steps: 36 places.
+  for (int step = 0; step < 9; ++step) {
+    for (int quadrant = 0; quadrant < 4; ++quadrant) {
+      const double deg = 45.0 + 90.0 * quadrant + 10.0 * step;
+      const PointMm p = offset(own, page_direction(deg), radius_mm);
+      if (inner.contains(p)) out.push_back(p);
+    }
   }
   return out;
 }
