@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Sets up, builds and runs every test: `scripts/test.sh [preset [ctest regex]]`, preset dev
 # (default), no-osmesa or asan-ubsan; the regex, if given, runs only the tests whose names match
-# it (e.g. '^(render3d|cli): '). Installs the Debian packages first (scripts/setup.sh; quick
+# it (e.g. '^(render3d|cli):'). Installs the Debian packages first (scripts/setup.sh; quick
 # when present).
 set -euo pipefail
 cd "$(dirname "$0")/.."
