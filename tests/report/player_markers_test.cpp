@@ -2,7 +2,6 @@
 // frame it names; frames themselves carry only their time.
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -34,14 +33,29 @@ struct Mark {
   double fraction = 0.0;
 };
 
-// Every key button of the player's HTML, read back from its attributes.
+// The text between `open` and the next `close` after `from`, within one tag ending at `tag_end`.
+std::string between(const std::string& html, std::size_t from, std::size_t tag_end,
+                    const std::string& open, const std::string& close) {
+  const auto a = html.find(open, from);
+  REQUIRE(a < tag_end);
+  const auto b = html.find(close, a + open.size());
+  REQUIRE(b < tag_end);
+  return html.substr(a + open.size(), b - a - open.size());
+}
+
+// Every key button of the player's HTML, read back from its attributes (no std::regex: GCC 12
+// warns inside it under the sanitizers).
 std::vector<Mark> marks_in(const std::string& html) {
-  static const std::regex button(
-      R"re(<button type="button" class="player-key" data-frame="(\d+)" data-key="(\w)"[^>]*style="position: absolute; top: ([0-9.]+)em; left: calc\(8px \+ \(100% - 16px\) \* ([0-9.]+)\))re");
+  const std::string button = R"(<button type="button" class="player-key" data-frame=")";
   std::vector<Mark> out;
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), button);
-       it != std::sregex_iterator(); ++it) {
-    out.push_back({(*it)[2], std::stoul((*it)[1]), std::stod((*it)[3]), std::stod((*it)[4])});
+  for (auto at = html.find(button); at != std::string::npos; at = html.find(button, at + 1)) {
+    const auto tag_end = html.find('>', at);
+    REQUIRE(tag_end != std::string::npos);
+    const std::string frame = between(html, at, tag_end, "data-frame=\"", "\"");
+    const std::string key = between(html, at, tag_end, "data-key=\"", "\"");
+    const std::string top = between(html, at, tag_end, "position: absolute; top: ", "em;");
+    const std::string fraction = between(html, at, tag_end, "(100% - 16px) * ", ")");
+    out.push_back({key, std::stoul(frame), std::stod(top), std::stod(fraction)});
   }
   return out;
 }
