@@ -10,6 +10,7 @@
 #include "mustache.hpp"
 #include "vochart/core/errors.hpp"
 #include "vochart/report/colreg_text.hpp"
+#include "vochart/report/html_text.hpp"
 #include "vochart/report/narrative.hpp"
 #include "vochart/report/page_safety.hpp"
 
@@ -47,32 +48,7 @@ std::string xml_characters(std::string_view text) {
 
 }  // namespace
 
-std::string xml_escape(std::string_view raw) {
-  const std::string text = xml_characters(raw);
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
+std::string xml_escape(std::string_view raw) { return markup_escaped(xml_characters(raw)); }
 
 std::string render_index_page(const std::vector<BatchEntry>& entries, const Templates& templates,
                               const std::string& title, const std::string& tool_version) {

@@ -89,11 +89,10 @@ std::string bind_units(std::string_view plain) {
   return out;
 }
 
-std::string html_text(std::string_view plain) {
-  const std::string bound = bind_units(plain);
+std::string markup_escaped(std::string_view text) {
   std::string out;
-  out.reserve(bound.size() + bound.size() / 8);
-  for (char c : bound) {
+  out.reserve(text.size() + text.size() / 8);
+  for (char c : text) {
     switch (c) {
       case '&':
         out += "&amp;";
@@ -116,5 +115,7 @@ std::string html_text(std::string_view plain) {
   }
   return out;
 }
+
+std::string html_text(std::string_view plain) { return markup_escaped(bind_units(plain)); }
 
 }  // namespace vochart::report

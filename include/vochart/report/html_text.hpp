@@ -17,6 +17,10 @@ bool is_unit(std::string_view word);
 /// "03 s (123 s)", "505 m (1.01 R)"), and around "=" after a short symbol ("t = 118 s").
 std::string bind_units(std::string_view plain);
 
+/// `text` with & < > " ' as &amp; &lt; &gt; &quot; &apos;: safe in HTML and XML text and
+/// attribute values.
+std::string markup_escaped(std::string_view text);
+
 /// bind_units, then & < > " ' escaped as the template engine does (&amp; &lt; &gt; &quot; &apos;).
 std::string html_text(std::string_view plain);
 
