@@ -62,15 +62,28 @@ bool LabelPlacer::nearer_another(const RectMm& box, PointMm at) const {
   return false;
 }
 
-bool LabelPlacer::crosses_solid(PointMm a, PointMm b) const {
+bool LabelPlacer::crosses_solid(PointMm a, PointMm b, PointMm named) const {
   for (const RectMm& box : solid_) {
+    if (box.contains(named)) continue;  // the symbol of what is named: the leader starts on it
     if (!clip_polyline({a, b}, box).empty()) return true;
   }
   return !area_.contains(a) || !area_.contains(b);
 }
 
 PlacedLabel LabelPlacer::place_with_leader(const Text& text, PointMm at, double gap_mm) {
-  return place_near(text, at, gap_mm, true);
+  return keep(place_near(text, at, gap_mm, true));
+}
+
+std::optional<PlacedLabel> LabelPlacer::place_if_free(const Text& text, PointMm at, double gap_mm) {
+  PlacedLabel placed = place_near(text, at, gap_mm, true);
+  if (!placed.free) return std::nullopt;
+  return keep(placed);
+}
+
+const PlacedLabel& LabelPlacer::keep(const PlacedLabel& placed) {
+  keep(text_box(placed.text, metrics_));
+  if (placed.leader) block_segment(placed.leader->first, placed.leader->second, 0.4);
+  return placed;
 }
 
 PlacedLabel LabelPlacer::place_near(const Text& text, PointMm at, double gap_mm, bool leaders) {
@@ -105,8 +118,8 @@ PlacedLabel LabelPlacer::place_near(const Text& text, PointMm at, double gap_mm,
       const PointMm start{at.x_mm + (end.x_mm - at.x_mm) / d * gap_mm,
                           at.y_mm + (end.y_mm - at.y_mm) / d * gap_mm};
       line = std::make_pair(start, end);
-      if (crosses_solid(start,
-                        offset(end, {(at.x_mm - end.x_mm) / d, (at.y_mm - end.y_mm) / d}, 0.05)))
+      if (crosses_solid(
+              start, offset(end, {(at.x_mm - end.x_mm) / d, (at.y_mm - end.y_mm) / d}, 0.05), at))
         cost += 1e3;
     } else if (nearer_another(box, at)) {
       cost += 1e3;  // it would read as the label of something else
@@ -131,9 +144,9 @@ PlacedLabel LabelPlacer::place_near(const Text& text, PointMm at, double gap_mm,
     if (done) break;  // the free place of this ring that crosses the fewest soft lines
   }
   if (!done && leaders) {
-    std::array<Candidate, 16> around{};
+    std::array<Candidate, 24> around{};
     for (std::size_t k = 0; k < around.size(); ++k) {
-      const double a = static_cast<double>(k) * 2.0 * std::numbers::pi / 16.0;
+      const double a = static_cast<double>(k) * 2.0 * std::numbers::pi / 24.0;
       const double dx = std::cos(a), dy = -std::sin(a);
       // The anchor of the text on the side that faces what it names.
       const Anchor align = dx > 0.38    ? (dy < -0.38  ? Anchor::BottomLeft
@@ -145,7 +158,7 @@ PlacedLabel LabelPlacer::place_near(const Text& text, PointMm at, double gap_mm,
                                         : (dy < 0 ? Anchor::Bottom : Anchor::Top);
       around[k] = {align, dx, dy};
     }
-    for (double extra : {1.3, 2.2, 3.3, 4.8, 6.8, 9.0, 12.0}) {
+    for (double extra : {1.3, 1.7, 2.2, 2.7, 3.3, 4.0, 4.8, 5.8, 6.8, 8.0, 9.0, 10.5, 12.0}) {
       bool found = false;
       for (const Candidate& c : around)
         found = try_at(c, gap_mm + extra * text.size_mm, true) || found;
@@ -153,8 +166,6 @@ PlacedLabel LabelPlacer::place_near(const Text& text, PointMm at, double gap_mm,
     }
   }
   best.free = best_cost < 1e4;
-  keep(text_box(best.text, metrics_));
-  if (best.leader) block_segment(best.leader->first, best.leader->second, 0.4);
   return best;
 }
 

@@ -3,7 +3,8 @@
 // and takes the first that stays inside its area, clear of every box placed or blocked so far
 // (symbols, lines, other labels) and nearer what it names than anything else labelled. When
 // none of those is free it moves farther out with a leader line back to what it names; only when
-// nothing is free does it take the place with the least overlap.
+// nothing is free does it take the place with the least overlap, or (an optional label, see
+// place_if_free) is left out.
 
 #include <optional>
 #include <span>
@@ -29,6 +30,9 @@ class LabelPlacer {
     boxes_.push_back(box);
     solid_.push_back(box);
   }
+  /// Keeps labels off a small mark that a leader line may cross (a past-position dot, which
+  /// lies on a track the leader may cross anyway).
+  void block_mark(const RectMm& box) { boxes_.push_back(box); }
   /// Keeps labels off a line: small boxes along it (leader lines may cross lines). A `soft` line
   /// (a safety circle, a ring, a cone's edge) only loses ties: a label may cross it rather than
   /// move away from what it names.
@@ -39,9 +43,12 @@ class LabelPlacer {
   /// Places `text` next to `at`, at least `gap_mm` away (pass the symbol's radius plus a gap),
   /// and blocks its box (and its leader line). The text's own anchor and align are replaced.
   PlacedLabel place_with_leader(const Text& text, PointMm at, double gap_mm);
+  /// The same for a label the chart can do without: placed (and blocked) only where it is free,
+  /// nothing otherwise.
+  std::optional<PlacedLabel> place_if_free(const Text& text, PointMm at, double gap_mm);
   /// The same without leader lines: farther places are tried as they are (plot markers).
   Text place(const Text& text, PointMm at, double gap_mm) {
-    return place_near(text, at, gap_mm, false).text;
+    return keep(place_near(text, at, gap_mm, false)).text;
   }
   /// Places `text` centred on the first of `candidates` where it is free (a ring's label on the
   /// ring); nothing when none is free.
@@ -56,12 +63,14 @@ class LabelPlacer {
   double soft_overlap_mm2(const RectMm& box) const;
   /// Whether a box placed for `at` lies nearer another anchor than `at`.
   bool nearer_another(const RectMm& box, PointMm at) const;
-  /// Whether a leader line crosses a symbol or a label.
-  bool crosses_solid(PointMm a, PointMm b) const;
+  /// Whether a leader line crosses a symbol or a label (other than the symbol at `named`).
+  bool crosses_solid(PointMm a, PointMm b, PointMm named) const;
   void keep(const RectMm& box) {
     boxes_.push_back(box);
     solid_.push_back(box);
   }
+  /// Blocks a placed label's box and its leader line.
+  const PlacedLabel& keep(const PlacedLabel& placed);
   RectMm area_;
   const TextMetrics& metrics_;
   std::vector<RectMm> boxes_;  ///< everything labels keep off

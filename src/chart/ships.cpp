@@ -130,6 +130,49 @@ std::vector<PointMm> ring_label_places(const FrameContext& c, double radius_mm) 
   return out;
 }
 
+// Marks closer than this many text heights on the page share one label.
+constexpr double kMergeCourseLabelsEm = 2.0;
+
+// A placed label "label:<name>" and its leader line "leader:<name>", if it has one.
+void add_label(const FrameContext& c, const std::string& name, const PlacedLabel& placed,
+               const std::string& token) {
+  if (placed.leader) {
+    c.add(Layer::Rings, "leader:" + name,
+          Path{{placed.leader->first, placed.leader->second},
+               false,
+               stroke(token, c.style.thin_mm * 0.75),
+               std::nullopt});
+  }
+  c.add(Layer::Text, "label:" + name, placed.text);
+}
+
+// The rose's ψ and ψd labels, the lowest of the chart's labels (docs/chart-conventions.md
+// "Labels"): one label when the two marks are too close to be told apart by two, and each only
+// where it is free; the marks and the legend's "ψ course, ψd demand" still say which is which.
+void draw_course_labels(const FrameContext& c, PointMm own) {
+  const ChartStyle& st = c.style;
+  const Decision& dec = c.now.decision;
+  const double r = st.rose_radius_mm + st.rose_band_mm + 1.6 * st.time_mark_mm * 1.5;
+  const PointMm psi_at = offset(own, page_direction(dec.course_deg), r);
+  const PointMm psi_d_at = offset(own, page_direction(dec.demanded_course_deg), r);
+  const bool same = std::abs(wrap_180(dec.demanded_course_deg - dec.course_deg)) < 0.05;
+  const bool merged = !same && distance_mm(psi_at, psi_d_at) < kMergeCourseLabelsEm * st.text_mm;
+  auto label = [&](const std::string& name, std::string s, PointMm at, const std::string& token) {
+    Text t = c.text(std::move(s));
+    t.token = token;
+    if (const std::optional<PlacedLabel> placed = c.labels.place_if_free(t, at, st.gap_mm))
+      add_label(c, name, *placed, token);
+  };
+  if (same || merged) {
+    // By the ψ mark, the ψd mark being within two text heights; "ψ = ψd" only when the course
+    // is the demand.
+    label("psi", same ? "ψ = ψd" : "ψ, ψd", psi_at, st.own);
+    return;
+  }
+  label("psi", "ψ", psi_at, st.own);
+  label("psi-d", "ψd", psi_d_at, st.mariner);
+}
+
 }  // namespace
 
 void draw_labels(const FrameContext& c) {
@@ -150,7 +193,12 @@ void draw_labels(const FrameContext& c) {
       continue;
     }
     if (const auto* sym = std::get_if<Symbol>(&item.shape)) {
-      c.labels.block(shape_bounds(*sym, c.metrics).inflated(0.3 * c.style.gap_mm));
+      const RectMm box = shape_bounds(*sym, c.metrics).inflated(0.3 * c.style.gap_mm);
+      // A leader line may cross a track, so it may cross the track's dots too.
+      if (sym->kind == SymbolKind::PastPosition)
+        c.labels.block_mark(box);
+      else
+        c.labels.block(box);
       continue;
     }
     // Safety circles and cone edges (thin, and around or from a ship) may be crossed by a label
@@ -195,15 +243,7 @@ void draw_labels(const FrameContext& c) {
                    const std::string& token, bool bold) {
     Text t = c.text(std::move(s), 1.0, bold);
     t.token = token;
-    const PlacedLabel placed = c.labels.place_with_leader(t, at, clearance);
-    if (placed.leader) {
-      c.add(Layer::Rings, "leader:" + name,
-            Path{{placed.leader->first, placed.leader->second},
-                 false,
-                 stroke(token, st.thin_mm * 0.75),
-                 std::nullopt});
-    }
-    c.add(Layer::Text, "label:" + name, placed.text);
+    add_label(c, name, c.labels.place_with_leader(t, at, clearance), token);
   };
   if (c.on_chart(own)) {
     // Outside the course rose, which is part of the own ship's display.
@@ -219,16 +259,7 @@ void draw_labels(const FrameContext& c) {
     label(c.target_name(i), c.target_name(i), c.page(c.now.targets[i].position_m),
           size / 2 + st.gap_mm, danger || hazard ? st.danger : st.target, danger);
   }
-  if (!c.on_chart(own)) return;
-  const Decision& dec = c.now.decision;
-  const double r = st.rose_radius_mm + st.rose_band_mm + 1.6 * st.time_mark_mm * 1.5;
-  const bool same = std::abs(wrap_180(dec.demanded_course_deg - dec.course_deg)) < 0.05;
-  label("psi", same ? "ψ = ψd" : "ψ", offset(own, page_direction(dec.course_deg), r), st.gap_mm,
-        st.own, false);
-  if (!same) {
-    label("psi-d", "ψd", offset(own, page_direction(dec.demanded_course_deg), r), st.gap_mm,
-          st.mariner, false);
-  }
+  if (c.on_chart(own)) draw_course_labels(c, own);
 }
 
 }  // namespace vochart::chart::detail

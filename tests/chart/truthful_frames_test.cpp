@@ -14,6 +14,7 @@
 #include "support/shipped_scenarios.hpp"
 #include "vochart/chart/composite.hpp"
 #include "vochart/chart/keyframe_chart.hpp"
+#include "vochart/core/angles.hpp"
 #include "vochart/io/scenario_loader.hpp"
 #include "vochart/sim/simulator.hpp"
 
@@ -360,9 +361,72 @@ TEST_CASE("labels overlap neither each other nor any symbol, and sit by what the
   check_labels(false);
 }
 
-// Known to fail in a few crowded panels (a 2 × 2 of 40 mm panels, or slide panels beside their
-// insets) where no free place is found within 12 em: the placer then takes the least overlap.
+// The crowded ones: a 2 × 2 of 40 mm panels, or slide panels beside their insets.
 TEST_CASE("labels in the single-column and slide composites are as clear as in the others",
-          "[chart][truthful][!mayfail]") {
+          "[chart][truthful]") {
   check_labels(true);
+}
+
+TEST_CASE("the course labels are merged when their marks are close and give way only in print",
+          "[chart][truthful]") {
+  std::map<std::string, std::pair<int, int>> missing;  // figure kind → panels, panels without
+  int merged = 0, apart = 0;
+  for (const Figure& fig : all_figures()) {
+    const SimResult& r = run_of(fig);
+    const std::string kind = fig.name.substr(fig.name.rfind(' ') + 1);
+    const bool composite = kind.starts_with("composite-");
+    for (const auto& [prefix, frame] : fig.panels) {
+      if (!item(fig.list, prefix + "own-ship")) continue;
+      INFO(fig.name << " " << prefix);
+      const Decision& d = r.instants[frame->instant].decision;
+      const Path& bar = std::get<Path>(item(fig.list, prefix + "rose:psi")->shape);
+      const Path& wedge = std::get<Path>(item(fig.list, prefix + "rose:psi-d")->shape);
+      const double marks_mm = detail::distance_mm(bar.points.back(), wedge.points.front());
+      const Item* psi = item(fig.list, prefix + "label:psi");
+      const Item* psi_d = item(fig.list, prefix + "label:psi-d");
+      auto& [panels, without] = missing[composite ? kind : "frame"];
+      ++panels;
+      if (!psi) {
+        // ψ gives way only where ψd gives way too (ψd is placed after it).
+        CHECK(psi_d == nullptr);
+        ++without;
+        continue;
+      }
+      const Text& t = std::get<Text>(psi->shape);
+      const bool same = std::abs(wrap_180(d.demanded_course_deg - d.course_deg)) < 0.05;
+      if (t.text == "ψ = ψd") {
+        CHECK(same);
+        CHECK(psi_d == nullptr);
+      } else if (t.text == "ψ, ψd") {
+        // One label for two marks that two labels could not tell apart.
+        CHECK_FALSE(same);
+        CHECK(marks_mm < 2.0 * t.size_mm);
+        CHECK(psi_d == nullptr);
+        ++merged;
+      } else {
+        REQUIRE(t.text == "ψ");
+        CHECK_FALSE(same);
+        CHECK(marks_mm > 1.0 * t.size_mm);
+        if (psi_d) {
+          CHECK(std::get<Text>(psi_d->shape).text == "ψd");
+          ++apart;
+        } else {
+          ++without;
+        }
+      }
+    }
+  }
+  CHECK(merged > 0);
+  CHECK(apart > 0);
+  // At display size every key frame names both marks; a print or slide composite may leave them
+  // to the legend in a few crowded panels, never in more than one panel in twenty.
+  for (const auto& [kind, counts] : missing) {
+    INFO(kind << ": " << counts.second << " of " << counts.first
+              << " panels without a course label");
+    CHECK(counts.first > 150);
+    if (kind == "frame")
+      CHECK(counts.second == 0);
+    else
+      CHECK(counts.second * 20 <= counts.first);
+  }
 }
