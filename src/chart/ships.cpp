@@ -130,9 +130,6 @@ std::vector<PointMm> ring_label_places(const FrameContext& c, double radius_mm) 
   return out;
 }
 
-// Marks closer than this many text heights on the page share one label.
-constexpr double kMergeCourseLabelsEm = 2.0;
-
 // A placed label "label:<name>" and its leader line "leader:<name>", if it has one.
 void add_label(const FrameContext& c, const std::string& name, const PlacedLabel& placed,
                const std::string& token) {
@@ -147,30 +144,23 @@ void add_label(const FrameContext& c, const std::string& name, const PlacedLabel
 }
 
 // The rose's ψ and ψd labels, the lowest of the chart's labels (docs/chart-conventions.md
-// "Labels"): one label when the two marks are too close to be told apart by two, and each only
-// where it is free; the marks and the legend's "ψ course, ψd demand" still say which is which.
+// "Labels"): each only where it is free, ψ first; the marks and the legend's "ψ course, ψd
+// demand" still say which is which.
 void draw_course_labels(const FrameContext& c, PointMm own) {
   const ChartStyle& st = c.style;
   const Decision& dec = c.now.decision;
   const double r = st.rose_radius_mm + st.rose_band_mm + 1.6 * st.time_mark_mm * 1.5;
-  const PointMm psi_at = offset(own, page_direction(dec.course_deg), r);
-  const PointMm psi_d_at = offset(own, page_direction(dec.demanded_course_deg), r);
-  const bool same = std::abs(wrap_180(dec.demanded_course_deg - dec.course_deg)) < 0.05;
-  const bool merged = !same && distance_mm(psi_at, psi_d_at) < kMergeCourseLabelsEm * st.text_mm;
-  auto label = [&](const std::string& name, std::string s, PointMm at, const std::string& token) {
+  auto label = [&](const std::string& name, std::string s, double course_deg,
+                   const std::string& token) {
     Text t = c.text(std::move(s));
     t.token = token;
+    const PointMm at = offset(own, page_direction(course_deg), r);
     if (const std::optional<PlacedLabel> placed = c.labels.place_if_free(t, at, st.gap_mm))
       add_label(c, name, *placed, token);
   };
-  if (same || merged) {
-    // By the ψ mark, the ψd mark being within two text heights; "ψ = ψd" only when the course
-    // is the demand.
-    label("psi", same ? "ψ = ψd" : "ψ, ψd", psi_at, st.own);
-    return;
-  }
-  label("psi", "ψ", psi_at, st.own);
-  label("psi-d", "ψd", psi_d_at, st.mariner);
+  const bool same = std::abs(wrap_180(dec.demanded_course_deg - dec.course_deg)) < 0.05;
+  label("psi", same ? "ψ = ψd" : "ψ", dec.course_deg, st.own);
+  if (!same) label("psi-d", "ψd", dec.demanded_course_deg, st.mariner);
 }
 
 }  // namespace

@@ -367,57 +367,39 @@ TEST_CASE("labels in the single-column and slide composites are as clear as in t
   check_labels(true);
 }
 
-TEST_CASE("the course labels are merged when their marks are close and give way only in print",
+TEST_CASE("the rose's course labels name their marks, and give way only in a crowded composite",
           "[chart][truthful]") {
   std::map<std::string, std::pair<int, int>> missing;  // figure kind → panels, panels without
-  int merged = 0, apart = 0;
+  int apart = 0, same_course = 0;
   for (const Figure& fig : all_figures()) {
     const SimResult& r = run_of(fig);
     const std::string kind = fig.name.substr(fig.name.rfind(' ') + 1);
-    const bool composite = kind.starts_with("composite-");
     for (const auto& [prefix, frame] : fig.panels) {
       if (!item(fig.list, prefix + "own-ship")) continue;
       INFO(fig.name << " " << prefix);
       const Decision& d = r.instants[frame->instant].decision;
-      const Path& bar = std::get<Path>(item(fig.list, prefix + "rose:psi")->shape);
-      const Path& wedge = std::get<Path>(item(fig.list, prefix + "rose:psi-d")->shape);
-      const double marks_mm = detail::distance_mm(bar.points.back(), wedge.points.front());
+      const bool same = std::abs(wrap_180(d.demanded_course_deg - d.course_deg)) < 0.05;
       const Item* psi = item(fig.list, prefix + "label:psi");
       const Item* psi_d = item(fig.list, prefix + "label:psi-d");
-      auto& [panels, without] = missing[composite ? kind : "frame"];
+      if (psi) CHECK(std::get<Text>(psi->shape).text == (same ? "ψ = ψd" : "ψ"));
+      if (psi_d) CHECK(std::get<Text>(psi_d->shape).text == "ψd");
+      if (same) CHECK(psi_d == nullptr);
+      // Next to the ψd wedge's tip, or joined to it.
+      if (psi_d && !item(fig.list, prefix + "leader:psi-d")) {
+        const Path& wedge = std::get<Path>(item(fig.list, prefix + "rose:psi-d")->shape);
+        const Text& t = std::get<Text>(psi_d->shape);
+        CHECK(distance_to(wedge.points.front(), text_box(t, default_text_metrics())) <=
+              2.0 * t.size_mm);
+      }
+      auto& [panels, without] = missing[kind.starts_with("composite-") ? kind : "frame"];
       ++panels;
-      if (!psi) {
-        // ψ gives way only where ψd gives way too (ψd is placed after it).
-        CHECK(psi_d == nullptr);
-        ++without;
-        continue;
-      }
-      const Text& t = std::get<Text>(psi->shape);
-      const bool same = std::abs(wrap_180(d.demanded_course_deg - d.course_deg)) < 0.05;
-      if (t.text == "ψ = ψd") {
-        CHECK(same);
-        CHECK(psi_d == nullptr);
-      } else if (t.text == "ψ, ψd") {
-        // One label for two marks that two labels could not tell apart.
-        CHECK_FALSE(same);
-        CHECK(marks_mm < 2.0 * t.size_mm);
-        CHECK(psi_d == nullptr);
-        ++merged;
-      } else {
-        REQUIRE(t.text == "ψ");
-        CHECK_FALSE(same);
-        CHECK(marks_mm > 1.0 * t.size_mm);
-        if (psi_d) {
-          CHECK(std::get<Text>(psi_d->shape).text == "ψd");
-          ++apart;
-        } else {
-          ++without;
-        }
-      }
+      if (!psi || (!same && !psi_d)) ++without;
+      if (psi && psi_d) ++apart;
+      if (psi && same) ++same_course;
     }
   }
-  CHECK(merged > 0);
-  CHECK(apart > 0);
+  CHECK(apart > 100);
+  CHECK(same_course > 100);
   // At display size every key frame names both marks; a print or slide composite may leave them
   // to the legend in a few crowded panels, never in more than one panel in twenty.
   for (const auto& [kind, counts] : missing) {
