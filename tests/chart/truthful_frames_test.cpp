@@ -393,7 +393,15 @@ TEST_CASE("the rose's course labels name their marks, and give way only in a cro
       }
       auto& [panels, without] = missing[kind.starts_with("composite-") ? kind : "frame"];
       ++panels;
-      if (!psi || (!same && !psi_d)) ++without;
+      if (!psi || (!same && !psi_d)) {
+        // The legend names the marks a label was left off.
+        bool named = false;
+        for (const Item* legend : fig.list.find_all("legend:"))
+          if (const auto* text = std::get_if<Text>(&legend->shape))
+            named = named || text->text == "ψ course, ψd demand";
+        CHECK(named);
+        ++without;
+      }
       if (psi && psi_d) ++apart;
       if (psi && same) ++same_course;
     }
