@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "vochart/core/angles.hpp"
 
@@ -52,14 +53,31 @@ bool is_stand_on(EncounterType type) {
   return type == EncounterType::CrossingStandOn || type == EncounterType::OvertakenStandOn;
 }
 
-EncounterGeometry encounter_geometry(const EncounterObservation& o) {
+namespace {
+
+// Range and CPA only: what the tracker needs at every instant. The bearings (two atan2) are
+// needed only when a type is fixed.
+EncounterGeometry range_and_cpa(const EncounterObservation& o) {
   const Eigen::Vector2d to_target = o.target_position_m - o.own_position_m;
   EncounterGeometry g;
   g.range_m = to_target.norm();
-  g.relative_bearing_deg = wrap_180(bearing_deg(to_target) - o.own_course_deg);
-  g.aspect_deg = wrap_180(bearing_deg(-to_target) - o.target_course_deg);
+  g.relative_bearing_deg = g.aspect_deg = std::numeric_limits<double>::quiet_NaN();
   g.cpa = closest_approach(
       to_target, velocity_vector(o.own_speed_mps, o.own_course_deg) - o.target_velocity_mps);
+  return g;
+}
+
+void add_bearings(const EncounterObservation& o, EncounterGeometry& g) {
+  const Eigen::Vector2d to_target = o.target_position_m - o.own_position_m;
+  g.relative_bearing_deg = wrap_180(bearing_deg(to_target) - o.own_course_deg);
+  g.aspect_deg = wrap_180(bearing_deg(-to_target) - o.target_course_deg);
+}
+
+}  // namespace
+
+EncounterGeometry encounter_geometry(const EncounterObservation& o) {
+  EncounterGeometry g = range_and_cpa(o);
+  add_bearings(o, g);
   return g;
 }
 
@@ -88,11 +106,12 @@ EncounterType classify_sector(const EncounterGeometry& g, const ColregSettings& 
 
 EncounterUpdate EncounterTracker::update(double t_s, const EncounterObservation& observation) {
   EncounterUpdate u;
-  u.geometry = encounter_geometry(observation);
+  u.geometry = range_and_cpa(observation);
   if (observation.is_static) return u;
-  const EncounterGeometry& g = u.geometry;
+  EncounterGeometry& g = u.geometry;
   if (type_ == EncounterType::None) {
     if (risk_of_collision(g, observation.radius_m, settings_)) {
+      add_bearings(observation, g);
       type_ = classify_sector(g, settings_);
       fixed_at_s_ = t_s;
       past_cpa_since_s_.reset();

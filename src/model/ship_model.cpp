@@ -30,16 +30,35 @@ struct Integrated {
   double x, y, cos_course, sin_course, course, yaw_rate, rudder;
 };
 
-Integrated rates(const Integrated& s, const ShipDynamics& d, double speed, double demanded_rudder) {
+// What a run of steps shares: the reciprocals of the time constants (a multiply instead of a
+// division in every stage, which sits on the stages' dependency chain) and the step fractions.
+struct StepConstants {
+  double gain, inv_nomoto_s, inv_steering_s, rate_limit_dps, rudder_limit_deg, speed, demanded;
+  double h, half_h, sixth_h;
+
+  StepConstants(const ShipDynamics& d, double speed_mps, double demanded_rudder_deg, double step_s)
+      : gain(d.nomoto_gain_per_s),
+        inv_nomoto_s(1.0 / d.nomoto_time_constant_s),
+        inv_steering_s(1.0 / d.steering_time_constant_s),
+        rate_limit_dps(d.rudder_rate_limit_dps),
+        rudder_limit_deg(d.rudder_limit_deg),
+        speed(speed_mps),
+        demanded(demanded_rudder_deg),
+        h(step_s),
+        half_h(step_s / 2),
+        sixth_h(step_s / 6) {}
+};
+
+Integrated rates(const Integrated& s, const StepConstants& k) {
   const double turn_rad_s = deg_to_rad(s.yaw_rate);
-  const double rudder_rate = std::clamp((demanded_rudder - s.rudder) / d.steering_time_constant_s,
-                                        -d.rudder_rate_limit_dps, d.rudder_rate_limit_dps);
-  return {speed * s.cos_course,
-          speed * s.sin_course,
+  const double rudder_rate =
+      std::clamp((k.demanded - s.rudder) * k.inv_steering_s, -k.rate_limit_dps, k.rate_limit_dps);
+  return {k.speed * s.cos_course,
+          k.speed * s.sin_course,
           -s.sin_course * turn_rad_s,
           s.cos_course * turn_rad_s,
           s.yaw_rate,
-          (d.nomoto_gain_per_s * s.rudder - s.yaw_rate) / d.nomoto_time_constant_s,
+          (k.gain * s.rudder - s.yaw_rate) * k.inv_nomoto_s,
           rudder_rate};
 }
 
@@ -53,21 +72,21 @@ Integrated advanced(const Integrated& s, const Integrated& r, double h) {
           s.rudder + h * r.rudder};
 }
 
-Integrated rk4_step(const Integrated& s, const ShipDynamics& d, double speed, double dr, double h) {
-  const Integrated k1 = rates(s, d, speed, dr);
-  const Integrated k2 = rates(advanced(s, k1, h / 2), d, speed, dr);
-  const Integrated k3 = rates(advanced(s, k2, h / 2), d, speed, dr);
-  const Integrated k4 = rates(advanced(s, k3, h), d, speed, dr);
-  auto avg = [](double a, double b, double c, double e) { return (a + 2 * b + 2 * c + e) / 6; };
-  const Integrated sum{avg(k1.x, k2.x, k3.x, k4.x),
-                       avg(k1.y, k2.y, k3.y, k4.y),
-                       avg(k1.cos_course, k2.cos_course, k3.cos_course, k4.cos_course),
-                       avg(k1.sin_course, k2.sin_course, k3.sin_course, k4.sin_course),
-                       avg(k1.course, k2.course, k3.course, k4.course),
-                       avg(k1.yaw_rate, k2.yaw_rate, k3.yaw_rate, k4.yaw_rate),
-                       avg(k1.rudder, k2.rudder, k3.rudder, k4.rudder)};
-  Integrated next = advanced(s, sum, h);
-  next.rudder = std::clamp(next.rudder, -d.rudder_limit_deg, d.rudder_limit_deg);
+Integrated rk4_step(const Integrated& s, const StepConstants& k) {
+  const Integrated k1 = rates(s, k);
+  const Integrated k2 = rates(advanced(s, k1, k.half_h), k);
+  const Integrated k3 = rates(advanced(s, k2, k.half_h), k);
+  const Integrated k4 = rates(advanced(s, k3, k.h), k);
+  auto sum = [](double a, double b, double c, double e) { return a + 2 * (b + c) + e; };
+  const Integrated weighted{sum(k1.x, k2.x, k3.x, k4.x),
+                            sum(k1.y, k2.y, k3.y, k4.y),
+                            sum(k1.cos_course, k2.cos_course, k3.cos_course, k4.cos_course),
+                            sum(k1.sin_course, k2.sin_course, k3.sin_course, k4.sin_course),
+                            sum(k1.course, k2.course, k3.course, k4.course),
+                            sum(k1.yaw_rate, k2.yaw_rate, k3.yaw_rate, k4.yaw_rate),
+                            sum(k1.rudder, k2.rudder, k3.rudder, k4.rudder)};
+  Integrated next = advanced(s, weighted, k.sixth_h);
+  next.rudder = std::clamp(next.rudder, -k.rudder_limit_deg, k.rudder_limit_deg);
   return next;
 }
 
@@ -97,15 +116,17 @@ std::vector<std::string> ship_model_names() {
 
 OwnShipState integrate_rk4(const OwnShipState& state, const ShipDynamics& dynamics,
                            double speed_mps, double demanded_rudder_deg, double step_s) {
-  return own_state(rk4_step(integrated(state), dynamics, speed_mps, demanded_rudder_deg, step_s));
+  return own_state(
+      rk4_step(integrated(state), StepConstants(dynamics, speed_mps, demanded_rudder_deg, step_s)));
 }
 
 OwnShipState integrate_rk4_steps(const OwnShipState& state, const ShipDynamics& dynamics,
                                  double speed_mps, double demanded_rudder_deg, double step_s,
                                  std::span<Eigen::Vector2d> positions_m) {
+  const StepConstants k(dynamics, speed_mps, demanded_rudder_deg, step_s);
   Integrated s = integrated(state);
   for (Eigen::Vector2d& position : positions_m) {
-    s = rk4_step(s, dynamics, speed_mps, demanded_rudder_deg, step_s);
+    s = rk4_step(s, k);
     position = {s.x, s.y};
   }
   return own_state(s);

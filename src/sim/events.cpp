@@ -1,7 +1,6 @@
 #include "vochart/sim/events.hpp"
 
 #include <algorithm>
-#include <functional>
 
 #include "vochart/core/angles.hpp"
 
@@ -16,8 +15,10 @@ struct Span {
 
 // Runs of instants where `flag` holds, merged across gaps shorter than gap_s, so that chattering
 // at a cone edge makes one episode, not hundreds.
-std::vector<Span> debounced_spans(const std::vector<Instant>& instants,
-                                  const std::function<bool(std::size_t)>& flag, double gap_s) {
+// A template, not std::function: it is called for every recorded instant of every target.
+template <class Flag>
+std::vector<Span> debounced_spans(const std::vector<Instant>& instants, const Flag& flag,
+                                  double gap_s) {
   std::vector<Span> spans;
   for (std::size_t k = 0; k < instants.size(); ++k) {
     if (!flag(k)) continue;

@@ -70,6 +70,8 @@ struct EncounterUpdate {
   bool fixed = false;                        ///< the type was fixed at this instant
   bool passed = false;                       ///< the pass was confirmed at this instant
   double passed_at_s = 0.0;  ///< when passed: the instant TCPA went ≤ 0 for good (the CPA)
+  /// Range and CPA at this instant; the bearings only when `fixed` (NaN otherwise: they cost
+  /// two atan2 per target and instant, and only the fixing instant needs them).
   EncounterGeometry geometry;
 };
 
