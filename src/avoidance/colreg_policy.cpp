@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "decision_parts.hpp"
+#include "return_parts.hpp"
 #include "vochart/avoidance/encounter.hpp"
 #include "vochart/avoidance/route.hpp"
 #include "vochart/core/angles.hpp"
@@ -33,6 +34,11 @@ struct TargetMemory {
   bool may_act = false;  // stand-on: Rule 17(a)(ii)'s point reached (latched for the encounter)
   double course_at_point_deg = 0.0;  // the set course then: 17(c) forbids port turns from it
   bool acted = false;                // acted for in the current manoeuvre
+  // Held, but past its CPA and opening for passed_hold_s: it binds the manoeuvre no longer, so
+  // the return may begin before the tracker's range test calls it passed (its cone still counts,
+  // and the return may not close it).
+  bool opening = false;
+  EncounterType met = EncounterType::None;  // the type of the last encounter with it
 };
 
 // The rule a target's constraints stand for, by its held encounter type.
@@ -82,6 +88,14 @@ const Constraint* holding(const std::vector<Constraint>& constraints, double cou
     if (arc_holds(c.arc, course, widen_deg)) return &c;
   }
   return nullptr;
+}
+
+// The union of the constraints' arcs.
+CourseSet union_of(const std::vector<Constraint>& constraints) {
+  std::vector<CourseArc> arcs;
+  arcs.reserve(constraints.size());
+  for (const Constraint& c : constraints) arcs.push_back(c.arc);
+  return CourseSet::from_arcs(std::move(arcs));
 }
 
 // Whether going the shorter way from course a to course b crosses an arc of `blocked`.
@@ -139,10 +153,13 @@ class ColregPolicy final : public Policy {
   bool binding_encounter(std::size_t i) const;
   // ψd while avoiding: the held course, or the nearest admissible one beyond it.
   void choose_avoiding(const OwnView& own, std::span<const TargetView> targets, Decision& d);
-  // ψd once every encounter is over but the route's course is still in a cone: the course
-  // nearest the route's that the cones leave free.
+  // ψd on the route or returning to it once no encounter binds: the route's course when the turn
+  // to it sweeps only free courses, else the free course nearest it on the heading's side.
   void choose_returning(const OwnView& own, std::span<const TargetView> targets,
                         double route_course, Decision& d);
+  // What the return may not do to a ship already met (return_parts.hpp).
+  std::vector<Constraint> return_constraints(const OwnView& own,
+                                             std::span<const TargetView> targets) const;
   void record_acting(Decision& d) const;
 
   AvoidanceSettings settings_;
@@ -160,7 +177,7 @@ class ColregPolicy final : public Policy {
 
 bool ColregPolicy::binding_encounter(std::size_t i) const {
   const EncounterType type = memory_[i].tracker.type();
-  if (type == EncounterType::None) return false;
+  if (type == EncounterType::None || memory_[i].opening) return false;
   return !is_stand_on(type) || memory_[i].may_act;
 }
 
@@ -183,7 +200,11 @@ void ColregPolicy::assess_all(double t_s, const OwnView& own, std::span<const Ta
       m.own_course_at_fix_deg = own.course_deg;  // the heading: the review measures from it
       m.may_act = false;
       m.acted = false;  // a new encounter: a new alteration for it
+      m.met = u.type;
     }
+    const std::optional<double> past_cpa = m.tracker.past_cpa_since_s();
+    m.opening =
+        u.type != EncounterType::None && past_cpa && t_s - *past_cpa >= colreg_.passed_hold_s;
     const EncounterType type = u.type;
     // Rule 17(a)(ii), as the review states it: the give-way ship has not altered course and is
     // close in time or range.
@@ -202,10 +223,11 @@ void ColregPolicy::assess_all(double t_s, const OwnView& own, std::span<const Ta
 
     TargetAssessment a =
         decision_detail::assess(tv, own, own_velocity, tv.radius_m * scale, options);
-    if (tv.is_static || type == EncounterType::None) {
-      // A hazard, or a ship in no encounter: safety only, within the range at which a risk of
-      // collision is judged (not the paper's action range: the rules may leave few courses
-      // free, so hazards are seen as early as ships).
+    const bool safety_only = tv.is_static || type == EncounterType::None || m.opening;
+    if (safety_only) {
+      // A hazard, a ship in no encounter or one past and opening: safety only, within the range
+      // at which a risk of collision is judged (not the paper's action range: the rules may
+      // leave few courses free, so hazards are seen as early as ships).
       a.considered = a.range_m <= colreg_.risk_range_m;
       if (!a.considered) a.ignored = Ignored::BeyondActionRange;
     } else {
@@ -213,8 +235,12 @@ void ColregPolicy::assess_all(double t_s, const OwnView& own, std::span<const Ta
       if (!a.considered) a.ignored = Ignored::StandOn;
     }
     if (a.considered) {
-      const BindingRule rule = tv.is_static ? BindingRule::Safety : rule_of(type);
+      const BindingRule rule = safety_only ? BindingRule::Safety : rule_of(type);
       for (const CourseArc& arc : a.colliding.arcs()) constraints_.push_back({arc, i, rule});
+      if (safety_only) {
+        d.targets.push_back(std::move(a));
+        continue;
+      }
       const bool closing = a.cpa.defined && a.cpa.tcpa_s > 0.0 && !a.inside_radius;
       const bool give_way = type == EncounterType::HeadOn || type == EncounterType::CrossingGiveWay;
       if (closing && give_way) {
@@ -323,40 +349,94 @@ void ColregPolicy::choose_avoiding(const OwnView& own, std::span<const TargetVie
   d.rule = BindingRule::Safety;
 }
 
+std::vector<Constraint> ColregPolicy::return_constraints(
+    const OwnView& own, std::span<const TargetView> targets) const {
+  std::vector<Constraint> out;
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    const TargetMemory& m = memory_[i];
+    // A ship never met is left to the tracker (its encounter begins when its risk does); one
+    // held and not yet opening is avoided or stood on by its own rules.
+    const bool held = m.tracker.type() != EncounterType::None;
+    if (targets[i].is_static || (held && !m.opening)) continue;
+    if (!held && m.met != EncounterType::OvertakingGiveWay) continue;
+    const CourseSet courses = return_detail::no_return_courses(targets[i], own, colreg_, held);
+    for (const CourseArc& arc : courses.arcs()) out.push_back({arc, i, BindingRule::Safety});
+  }
+  return out;
+}
+
 void ColregPolicy::choose_returning(const OwnView& own, std::span<const TargetView> targets,
                                     double route_course, Decision& d) {
   const double margin = settings_.margin_deg;
-  std::vector<CourseArc> arcs;
-  arcs.reserve(constraints_.size());
-  for (const Constraint& c : constraints_) arcs.push_back(c.arc);
-  d.forbidden = CourseSet::from_arcs(std::move(arcs));
-  const CourseSet blocked = d.forbidden.expanded(margin);
-  d.admissible = blocked.complement();
-  const std::optional<double> nearest = nearest_outside(blocked, route_course);
-  if (!nearest) {
+  const double hysteresis = settings_.hysteresis_deg;
+  const double heading = wrap_360(own.course_deg);
+  causes_.clear();  // on the route or steering back to it: acting for no target
+  d.reference_course_deg = route_course;
+  d.rule = BindingRule::Safety;
+  // The goal: the route's course, or the course nearest it that the cones leave free.
+  const CourseSet cones = union_of(constraints_);
+  const CourseSet cones_blocked = cones.expanded(margin);
+  const std::optional<double> goal = nearest_outside(cones_blocked, route_course);
+  if (!goal) {
     choose_avoiding(own, targets, d);
     return;
   }
-  d.reference_course_deg = route_course;
-  d.reason = DecisionReason::ConeEdge;
-  d.rule = BindingRule::Safety;
-  // Hysteresis of side: with the route's course behind a cone, its nearest edge may jump from
-  // one side of the cone to the other; keep the course held while it is free and the jump would
-  // cross a cone.
   const double held = set_course_deg_;
-  if (!blocked.contains(held) && separated(blocked, held, *nearest)) {
-    d.demanded_course_deg = held;
-    causes_.clear();
-    return;
+  double course = *goal;
+  if (*goal != route_course) {
+    ConeEdge edge;
+    if (edge_owner(constraints_, *goal, margin, edge)) {
+      d.edge = edge;
+      const double pushed = wrap_360(*goal + edge.side * hysteresis);
+      if (!cones_blocked.contains(pushed)) course = pushed;
+    }
+    // Hysteresis of side: with the route's course behind a cone, its nearest edge may jump from
+    // one side of the cone to the other; keep the course held while it is free and the jump
+    // would cross a cone.
+    if (!cones_blocked.contains(held) && separated(cones_blocked, held, course)) course = held;
   }
-  d.demanded_course_deg = *nearest;
-  ConeEdge edge;
-  if (edge_owner(constraints_, *nearest, margin, edge)) {
-    d.edge = edge;
-    const double pushed = wrap_360(*nearest + edge.side * settings_.hysteresis_deg);
-    if (!blocked.contains(pushed)) d.demanded_course_deg = pushed;
+  d.forbidden = cones;
+  d.admissible = cones_blocked.complement();
+  // The turn there may sweep a cone (for an instant, at range) but not a limit of the return:
+  // the tracker judges the risk of collision at every instant of the turn. So it stops in the
+  // free arc the heading is in, the hysteresis short of its end. When the limits leave nothing
+  // free, the cones alone decide (safety before the wish not to start a new encounter).
+  const std::vector<Constraint> limits = return_constraints(own, targets);
+  const CourseSet limit_blocked = union_of(limits).expanded(margin);
+  std::vector<Constraint> all = constraints_;
+  all.insert(all.end(), limits.begin(), limits.end());
+  const CourseSet all_forbidden = union_of(all);
+  const CourseSet all_blocked = all_forbidden.expanded(margin);
+  bool clamped = false;
+  if (!limits.empty() && !all_blocked.is_full()) {
+    d.forbidden = all_forbidden;
+    d.admissible = all_blocked.complement();
+    const std::optional<return_detail::FreeTurn> turn =
+        return_detail::free_turn(limit_blocked, heading, course, hysteresis);
+    if (!turn) {
+      // A limit has swept over the heading: the nearest course outside it and every cone.
+      course = nearest_outside(all_blocked, heading).value_or(course);
+      clamped = true;
+    } else if (!turn->reached) {
+      course = turn->course_deg;
+      clamped = true;
+      ConeEdge edge;
+      if (edge_owner(limits, turn->edge_deg, margin, edge)) d.edge = edge;
+      // Short of a cone too, if the limit's edge lies inside one.
+      if (all_blocked.contains(course)) {
+        const auto short_of = return_detail::free_turn(all_blocked, heading, course, hysteresis);
+        course = short_of ? short_of->course_deg : heading;
+      }
+    }
   }
-  causes_.clear();  // steering back to the route, kept clear of a cone: acting for no target
+  // A clamped course follows the limit's edge as the geometry turns it: in steps of the
+  // hysteresis, not at every instant.
+  if (clamped && !all_blocked.contains(held) && std::abs(wrap_180(course - held)) < hysteresis) {
+    const auto to_held = return_detail::free_turn(limit_blocked, heading, held, 0.0);
+    if (to_held && to_held->reached) course = held;
+  }
+  d.demanded_course_deg = course;
+  d.reason = course == route_course ? DecisionReason::Route : DecisionReason::ConeEdge;
 }
 
 void ColregPolicy::record_acting(Decision& d) const {
@@ -397,26 +477,17 @@ Decision ColregPolicy::decide(double t_s, const OwnView& own, std::span<const Ta
   }
   bool returning = false;
   if (avoiding_ && !encounter_active) {
-    // Every encounter is over: the manoeuvre ends. Take the route up again when its course is
-    // clear by the hysteresis, else steer the course nearest it that a cone leaves free.
+    // Every encounter is over or past and opening: the manoeuvre ends. Take the route up again
+    // when its course is clear by the hysteresis, else steer towards it as far as is free.
     base_course_deg_.reset();
     for (TargetMemory& m : memory_) m.acted = false;
     returning = holding(constraints_, route_course, margin + settings_.hysteresis_deg) != nullptr;
     avoiding_ = returning;
   }
-  if (returning) {
-    choose_returning(own, targets, route_course, d);
-  } else if (avoiding_) {
+  if (avoiding_ && !returning) {
     choose_avoiding(own, targets, d);
   } else {
-    std::vector<CourseArc> arcs;
-    for (const Constraint& c : constraints_) arcs.push_back(c.arc);
-    d.forbidden = CourseSet::from_arcs(std::move(arcs));
-    d.admissible = d.forbidden.expanded(margin).complement();
-    d.reference_course_deg = route_course;
-    d.demanded_course_deg = route_course;
-    d.reason = DecisionReason::Route;
-    causes_.clear();
+    choose_returning(own, targets, route_course, d);
   }
   set_course_deg_ = d.demanded_course_deg;
   record_acting(d);

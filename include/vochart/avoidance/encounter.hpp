@@ -87,6 +87,9 @@ class EncounterTracker {
   EncounterType type() const { return type_; }
   /// When the held type was fixed; nothing while no encounter is held.
   std::optional<double> fixed_at_s() const { return fixed_at_s_; }
+  /// Since when TCPA has been ≤ 0 without a break while a type is held (its CPA is behind);
+  /// nothing otherwise.
+  std::optional<double> past_cpa_since_s() const { return past_cpa_since_s_; }
 
  private:
   ColregSettings settings_;

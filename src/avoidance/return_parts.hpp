@@ -1,0 +1,36 @@
+#pragma once
+// The pieces of the colreg policy's return to its route (docs/colreg.md, "Route keeping"): the
+// courses a return may not take for a ship already met, and how far a turn may go before it
+// sweeps a forbidden course. Private to avoidance/.
+
+#include <optional>
+
+#include "vochart/avoidance/colreg_settings.hpp"
+#include "vochart/avoidance/decision.hpp"
+#include "vochart/geometry/course_set.hpp"
+
+namespace vochart::return_detail {
+
+/// The courses a return must not take for a ship it has met. `opening`: the ship is still held
+/// but its CPA is behind; every course that closes it (TCPA > 0) is forbidden, so that its CPA
+/// stays where it was until the tracker calls it passed. Otherwise (passed): the courses on
+/// which the tracker would see a new risk of collision, DCPA below max(risk_dcpa_m, R) with the
+/// CPA ahead, and TCPA within risk_tcpa_s unless the ship is within risk_range_m: the velocity
+/// obstacle of that radius, truncated at the TCPA limit beyond the range.
+CourseSet no_return_courses(const TargetView& target, const OwnView& own,
+                            const ColregSettings& settings, bool opening);
+
+/// Where a turn from `heading_deg` towards `goal_deg`, the shorter way as the autopilot turns,
+/// stops: the goal when no course between them is in `blocked`, else the last course before
+/// the first blocked one, `back_off_deg` short of it (never behind the heading).
+struct FreeTurn {
+  double course_deg = 0.0;
+  bool reached = false;   ///< the goal itself
+  double edge_deg = 0.0;  ///< when not reached: the first blocked course (the arc's end)
+};
+
+/// Nothing when the heading itself is blocked: no turn from it stays free.
+std::optional<FreeTurn> free_turn(const CourseSet& blocked, double heading_deg, double goal_deg,
+                                  double back_off_deg);
+
+}  // namespace vochart::return_detail
