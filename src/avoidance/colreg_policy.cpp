@@ -358,8 +358,16 @@ std::vector<Constraint> ColregPolicy::return_constraints(
     // held and not yet opening is avoided or stood on by its own rules.
     const bool held = m.tracker.type() != EncounterType::None;
     if (targets[i].is_static || (held && !m.opening)) continue;
-    if (!held && m.met != EncounterType::OvertakingGiveWay) continue;
-    const CourseSet courses = return_detail::no_return_courses(targets[i], own, colreg_, held);
+    if (!held && m.met == EncounterType::None) continue;
+    // A ship it was overtaking: no new risk of collision at all (the return would otherwise
+    // zigzag behind it, one encounter after another). Any other: none that would call for
+    // action at once (Rule 17(a)(ii)'s time or range), so that a ship running beside does not
+    // hold it off its route for good.
+    const bool overtaken = m.met == EncounterType::OvertakingGiveWay;
+    const CourseSet courses = return_detail::no_return_courses(
+        targets[i], own, colreg_, held,
+        overtaken ? colreg_.risk_range_m : colreg_.stand_on_action_range_m,
+        overtaken ? colreg_.risk_tcpa_s : colreg_.stand_on_action_tcpa_s);
     for (const CourseArc& arc : courses.arcs()) out.push_back({arc, i, BindingRule::Safety});
   }
   return out;

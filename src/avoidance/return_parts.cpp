@@ -9,14 +9,15 @@
 namespace vochart::return_detail {
 
 CourseSet no_return_courses(const TargetView& target, const OwnView& own,
-                            const ColregSettings& settings, bool opening) {
+                            const ColregSettings& settings, bool opening, double range_m,
+                            double horizon_s) {
   const Eigen::Vector2d relative = target.position_m - own.position_m;
-  const double range_m = relative.norm();
+  const double distance_m = relative.norm();
   ObstacleOptions options;
   double radius_m = std::max(settings.risk_dcpa_m, target.radius_m);
   // A circle the own ship is inside forbids exactly the closing courses (docs/model.md §4).
-  if (opening) radius_m = std::max(radius_m, 2.0 * range_m);
-  if (range_m > settings.risk_range_m) options.time_horizon_s = settings.risk_tcpa_s;
+  if (opening) radius_m = std::max(radius_m, 2.0 * distance_m);
+  if (distance_m > range_m) options.time_horizon_s = horizon_s;
   return colliding_courses({relative, target.velocity_mps, radius_m}, own.speed_mps, options)
       .courses;
 }

@@ -13,12 +13,14 @@ namespace vochart::return_detail {
 
 /// The courses a return must not take for a ship it has met. `opening`: the ship is still held
 /// but its CPA is behind; every course that closes it (TCPA > 0) is forbidden, so that its CPA
-/// stays where it was until the tracker calls it passed. Otherwise (passed): the courses on
-/// which the tracker would see a new risk of collision, DCPA below max(risk_dcpa_m, R) with the
-/// CPA ahead, and TCPA within risk_tcpa_s unless the ship is within risk_range_m: the velocity
-/// obstacle of that radius, truncated at the TCPA limit beyond the range.
+/// stays where it was until the tracker calls it passed. Otherwise (passed): the courses with
+/// DCPA below max(risk_dcpa_m, R) and the CPA ahead, and TCPA within `horizon_s` unless the ship
+/// is within `range_m`: the velocity obstacle of that radius, truncated beyond the range. With
+/// the risk thresholds (risk_tcpa_s, risk_range_m) these are the courses on which the tracker
+/// would see a new risk of collision.
 CourseSet no_return_courses(const TargetView& target, const OwnView& own,
-                            const ColregSettings& settings, bool opening);
+                            const ColregSettings& settings, bool opening, double range_m,
+                            double horizon_s);
 
 /// Where a turn from `heading_deg` towards `goal_deg`, the shorter way as the autopilot turns,
 /// stops: the goal when no course between them is in `blocked`, else the last course before
