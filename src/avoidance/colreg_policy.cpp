@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "colreg_parts.hpp"
 #include "decision_parts.hpp"
 #include "return_parts.hpp"
 #include "vochart/avoidance/encounter.hpp"
@@ -19,12 +20,7 @@ namespace vochart {
 
 namespace {
 
-// One forbidden arc and who forbids it: a target (or the manoeuvre itself) under a rule.
-struct Constraint {
-  CourseArc arc;
-  std::size_t target = 0;
-  BindingRule rule = BindingRule::Safety;
-};
+using namespace colreg_detail;
 
 // What the policy remembers of one target between instants.
 struct TargetMemory {
@@ -72,58 +68,6 @@ std::optional<CourseArc> wrong_side_arc(double bearing_deg_, const Eigen::Vector
   if (c <= -1.0 || c >= 1.0) return std::nullopt;
   const double half_deg = 180.0 - rad_to_deg(std::acos(c));
   return CourseArc{wrap_360(bearing_deg_ - 90.0 - half_deg), 2.0 * half_deg};
-}
-
-// Whether the closed arc holds `course` within `widen_deg` of it.
-bool arc_holds(const CourseArc& arc, double course, double widen_deg) {
-  if (arc.width_deg >= 360.0) return true;
-  const double into = wrap_360(course - arc.from_deg);
-  return into <= arc.width_deg + widen_deg || into >= 360.0 - widen_deg;
-}
-
-// The first constraint whose arc holds `course` within `widen_deg`, if any.
-const Constraint* holding(const std::vector<Constraint>& constraints, double course,
-                          double widen_deg) {
-  for (const Constraint& c : constraints) {
-    if (arc_holds(c.arc, course, widen_deg)) return &c;
-  }
-  return nullptr;
-}
-
-// The union of the constraints' arcs.
-CourseSet union_of(const std::vector<Constraint>& constraints) {
-  std::vector<CourseArc> arcs;
-  arcs.reserve(constraints.size());
-  for (const Constraint& c : constraints) arcs.push_back(c.arc);
-  return CourseSet::from_arcs(std::move(arcs));
-}
-
-// Whether going the shorter way from course a to course b crosses an arc of `blocked`.
-bool separated(const CourseSet& blocked, double a, double b) {
-  const double span = wrap_180(b - a);
-  for (const CourseArc& arc : blocked.arcs()) {
-    const double mid = wrap_180(arc.from_deg + arc.width_deg / 2.0 - a);
-    if (span > 0.0 ? (mid > 0.0 && mid < span) : (mid < 0.0 && mid > span)) return true;
-  }
-  return false;
-}
-
-// The constraint whose widened edge is `course` (the edge ψd was placed beside).
-std::optional<Constraint> edge_owner(const std::vector<Constraint>& constraints, double course,
-                                     double margin_deg, ConeEdge& edge) {
-  constexpr double kOnEdgeDeg = 1e-9;
-  for (const Constraint& c : constraints) {
-    if (c.arc.width_deg >= 360.0) continue;
-    if (std::abs(wrap_180(c.arc.to_deg() + margin_deg - course)) <= kOnEdgeDeg) {
-      edge = ConeEdge{c.target, c.arc.to_deg(), 1};
-      return c;
-    }
-    if (std::abs(wrap_180(c.arc.from_deg - margin_deg - course)) <= kOnEdgeDeg) {
-      edge = ConeEdge{c.target, c.arc.from_deg, -1};
-      return c;
-    }
-  }
-  return std::nullopt;
 }
 
 class ColregPolicy final : public Policy {
@@ -375,76 +319,21 @@ std::vector<Constraint> ColregPolicy::return_constraints(
 
 void ColregPolicy::choose_returning(const OwnView& own, std::span<const TargetView> targets,
                                     double route_course, Decision& d) {
-  const double margin = settings_.margin_deg;
-  const double hysteresis = settings_.hysteresis_deg;
-  const double heading = wrap_360(own.course_deg);
   causes_.clear();  // on the route or steering back to it: acting for no target
-  d.reference_course_deg = route_course;
-  d.rule = BindingRule::Safety;
-  // The goal: the route's course, or the course nearest it that the cones leave free.
-  const CourseSet cones = union_of(constraints_);
-  const CourseSet cones_blocked = cones.expanded(margin);
-  const std::optional<double> goal = nearest_outside(cones_blocked, route_course);
-  if (!goal) {
+  const std::optional<return_detail::ReturnCourse> r = return_detail::return_course(
+      constraints_, return_constraints(own, targets), wrap_360(own.course_deg), route_course,
+      set_course_deg_, settings_.margin_deg, settings_.hysteresis_deg);
+  if (!r) {
     choose_avoiding(own, targets, d);
     return;
   }
-  const double held = set_course_deg_;
-  double course = *goal;
-  if (*goal != route_course) {
-    ConeEdge edge;
-    if (edge_owner(constraints_, *goal, margin, edge)) {
-      d.edge = edge;
-      const double pushed = wrap_360(*goal + edge.side * hysteresis);
-      if (!cones_blocked.contains(pushed)) course = pushed;
-    }
-    // Hysteresis of side: with the route's course behind a cone, its nearest edge may jump from
-    // one side of the cone to the other; keep the course held while it is free and the jump
-    // would cross a cone.
-    if (!cones_blocked.contains(held) && separated(cones_blocked, held, course)) course = held;
-  }
-  d.forbidden = cones;
-  d.admissible = cones_blocked.complement();
-  // The turn there may sweep a cone (for an instant, at range) but not a limit of the return:
-  // the tracker judges the risk of collision at every instant of the turn. So it stops in the
-  // free arc the heading is in, the hysteresis short of its end. When the limits leave nothing
-  // free, the cones alone decide (safety before the wish not to start a new encounter).
-  const std::vector<Constraint> limits = return_constraints(own, targets);
-  const CourseSet limit_blocked = union_of(limits).expanded(margin);
-  std::vector<Constraint> all = constraints_;
-  all.insert(all.end(), limits.begin(), limits.end());
-  const CourseSet all_forbidden = union_of(all);
-  const CourseSet all_blocked = all_forbidden.expanded(margin);
-  bool clamped = false;
-  if (!limits.empty() && !all_blocked.is_full()) {
-    d.forbidden = all_forbidden;
-    d.admissible = all_blocked.complement();
-    const std::optional<return_detail::FreeTurn> turn =
-        return_detail::free_turn(limit_blocked, heading, course, hysteresis);
-    if (!turn) {
-      // A limit has swept over the heading: the nearest course outside it and every cone.
-      course = nearest_outside(all_blocked, heading).value_or(course);
-      clamped = true;
-    } else if (!turn->reached) {
-      course = turn->course_deg;
-      clamped = true;
-      ConeEdge edge;
-      if (edge_owner(limits, turn->edge_deg, margin, edge)) d.edge = edge;
-      // Short of a cone too, if the limit's edge lies inside one.
-      if (all_blocked.contains(course)) {
-        const auto short_of = return_detail::free_turn(all_blocked, heading, course, hysteresis);
-        course = short_of ? short_of->course_deg : heading;
-      }
-    }
-  }
-  // A clamped course follows the limit's edge as the geometry turns it: in steps of the
-  // hysteresis, not at every instant.
-  if (clamped && !all_blocked.contains(held) && std::abs(wrap_180(course - held)) < hysteresis) {
-    const auto to_held = return_detail::free_turn(limit_blocked, heading, held, 0.0);
-    if (to_held && to_held->reached) course = held;
-  }
-  d.demanded_course_deg = course;
-  d.reason = course == route_course ? DecisionReason::Route : DecisionReason::ConeEdge;
+  d.reference_course_deg = route_course;
+  d.rule = BindingRule::Safety;
+  d.demanded_course_deg = r->course_deg;
+  d.forbidden = r->forbidden;
+  d.admissible = r->admissible;
+  d.edge = r->edge;
+  d.reason = r->course_deg == route_course ? DecisionReason::Route : DecisionReason::ConeEdge;
 }
 
 void ColregPolicy::record_acting(Decision& d) const {

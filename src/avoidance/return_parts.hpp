@@ -4,7 +4,9 @@
 // sweeps a forbidden course. Private to avoidance/.
 
 #include <optional>
+#include <vector>
 
+#include "colreg_parts.hpp"
 #include "vochart/avoidance/colreg_settings.hpp"
 #include "vochart/avoidance/decision.hpp"
 #include "vochart/geometry/course_set.hpp"
@@ -34,5 +36,24 @@ struct FreeTurn {
 /// Nothing when the heading itself is blocked: no turn from it stays free.
 std::optional<FreeTurn> free_turn(const CourseSet& blocked, double heading_deg, double goal_deg,
                                   double back_off_deg);
+
+/// What the return steers, and what it was chosen among.
+struct ReturnCourse {
+  double course_deg = 0.0;
+  CourseSet forbidden;  ///< the cones, and the limits when they leave a course free
+  CourseSet admissible;
+  std::optional<ConeEdge> edge;  ///< the edge the course was placed beside, if any
+};
+
+/// ψd on the route or returning to it (docs/colreg.md, "Route keeping"): the route's course, or
+/// the course nearest it that the `cones` leave free (the hysteresis beyond a cone's edge,
+/// keeping the side of the cone the `held_deg` course is on), turned to from the heading only
+/// as far as the return's `limits` leave free; a course clamped at a limit's edge is moved in
+/// steps of the hysteresis. Nothing when the cones leave no course free.
+std::optional<ReturnCourse> return_course(const std::vector<colreg_detail::Constraint>& cones,
+                                          const std::vector<colreg_detail::Constraint>& limits,
+                                          double heading_deg, double route_course_deg,
+                                          double held_deg, double margin_deg,
+                                          double hysteresis_deg);
 
 }  // namespace vochart::return_detail
