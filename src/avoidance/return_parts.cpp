@@ -97,7 +97,9 @@ std::optional<ReturnCourse> return_course(const std::vector<Constraint>& cones,
     if (all_blocked.contains(r.course_deg)) {
       const std::optional<FreeTurn> short_of =
           free_turn(all_blocked, heading_deg, r.course_deg, hysteresis_deg);
-      r.course_deg = short_of ? short_of->course_deg : heading_deg;
+      // A heading inside a cone: out of it by the nearest way (safety before the limits).
+      r.course_deg = short_of ? short_of->course_deg
+                              : nearest_outside(all_blocked, heading_deg).value_or(heading_deg);
     }
   }
   // A clamped course follows the limit's edge as the geometry turns it: in steps of the

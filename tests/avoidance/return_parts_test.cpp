@@ -159,3 +159,53 @@ TEST_CASE("a return turn stops before the first blocked course it would sweep, t
   CHECK(reached > 100);
   CHECK(stopped > 100);
 }
+
+TEST_CASE("the return steers the route's course when free, and never turns through a limit",
+          "[avoidance][colreg-policy][return]") {
+  using colreg_detail::Constraint;
+  using return_detail::return_course;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> angle(0.0, 360.0), width(2.0, 70.0);
+  const double margin = 1.0, hysteresis = 5.0;
+  std::size_t on_route = 0, limited = 0;
+  for (int n = 0; n < 3000; ++n) {
+    std::vector<Constraint> cones, limits;
+    for (int k = 0; k < n % 3; ++k) cones.push_back({{angle(rng), width(rng)}, 0});
+    for (int k = 0; k < 1 + n % 2; ++k) limits.push_back({{angle(rng), width(rng)}, 1});
+    const double heading = angle(rng), route = angle(rng), held = heading;
+    const auto r = return_course(cones, limits, heading, route, held, margin, hysteresis);
+    REQUIRE(r.has_value());  // the cones never fill the circle here
+    INFO("case " << n << " heading " << heading << " route " << route << " ψd " << r->course_deg);
+    std::vector<CourseArc> cone_arcs, limit_arcs;
+    for (const Constraint& c : cones) cone_arcs.push_back(c.arc);
+    for (const Constraint& c : limits) limit_arcs.push_back(c.arc);
+    const CourseSet cone_set = CourseSet::from_arcs(cone_arcs).expanded(margin);
+    const CourseSet limit_set = CourseSet::from_arcs(limit_arcs).expanded(margin);
+    // ψd may lie on the margin's edge (ends included), never closer than the margin.
+    const CourseSet strict = CourseSet::from_arcs(cone_arcs)
+                                 .united(CourseSet::from_arcs(limit_arcs))
+                                 .expanded(margin * 0.999);
+    const bool swept_free = [&] {  // the turn from the heading to the route, sampled
+      const double span = wrap_180(route - heading);
+      for (double x = 0.0; x <= std::abs(span); x += 0.05) {
+        if (limit_set.contains(heading + (span >= 0.0 ? x : -x))) return false;
+      }
+      return true;
+    }();
+    if (!cone_set.contains(route) && !limit_set.contains(route) && swept_free) {
+      ++on_route;
+      CHECK(std::abs(wrap_180(r->course_deg - route)) < 1e-9);
+      continue;
+    }
+    if (limit_set.contains(heading) || limit_set.united(cone_set).is_full()) continue;
+    CHECK_FALSE(strict.contains(r->course_deg));
+    if (cone_set.contains(heading)) continue;  // out of the cone first, whatever it sweeps
+    ++limited;
+    // Every course between the heading and ψd is outside the limits.
+    const double span = wrap_180(r->course_deg - heading);
+    for (double x = 0.0; x <= std::abs(span); x += 0.05)
+      CHECK_FALSE(limit_set.contains(heading + (span >= 0.0 ? x : -x)));
+  }
+  CHECK(on_route > 200);
+  CHECK(limited > 200);
+}
