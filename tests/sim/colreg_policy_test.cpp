@@ -202,3 +202,37 @@ TEST_CASE("every colreg decision that acts for a target records the rule that bo
     }
   }
 }
+
+TEST_CASE(
+    "the colreg policy turns back once its last encounter is past its CPA and opening, without "
+    "waiting for the range to reach 1 NM, and meets a ship it overtook no more",
+    "[sim][colreg-policy][generated][route]") {
+  std::size_t judged = 0, before_range = 0;
+  for (const PolicyRun& run : colreg_runs()) {
+    const SimResult& r = run.result;
+    if (r.scenario.targets.size() != 1) continue;  // one encounter: its end is the manoeuvre's
+    const TargetColreg& tc = r.colreg.targets[0];
+    if (tc.episodes.empty() || !tc.episodes.front().passed_s || !first_action(r, 0)) continue;
+    INFO(r.scenario.name << " " << encounter_name(tc.encounter()));
+    ++judged;
+    if (tc.encounter() == EncounterType::OvertakingGiveWay) CHECK(tc.episodes.size() == 1);
+    // The return: the first decision after the CPA bound by no rule of the encounter (recorded
+    // rule "safety": the route, or a cone kept clear of on the way back).
+    const double cpa_s = *tc.episodes.front().passed_s;
+    std::optional<std::size_t> k_return;
+    for (std::size_t k = r.instant_at(cpa_s); k < r.instants.size(); ++k) {
+      if (r.instants[k].decision.rule == BindingRule::Safety) {
+        k_return = k;
+        break;
+      }
+    }
+    REQUIRE(k_return.has_value());
+    const Instant& in = r.instants[*k_return];
+    CHECK(in.t_s - cpa_s <= r.scenario.colreg.passed_hold_s + 1.0);
+    const Eigen::Vector2d to_target =
+        in.targets[0].position_m - Eigen::Vector2d(in.own.x_m, in.own.y_m);
+    before_range += to_target.norm() < r.scenario.colreg.risk_dcpa_m;
+  }
+  CHECK(judged >= 6);
+  CHECK(before_range >= 1);  // the old end of the manoeuvre, at 1 NM, would have come later
+}
