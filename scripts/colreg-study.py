@@ -51,6 +51,10 @@ def study(runs):
                     c["rule"] == "17" and c["verdict"] == "fail" for c in target["colreg"])
             s["closest below 1.1 R"] += target["min_distance_m"] < 1.1 * target["radius_m"]
             s["targets"] += 1
+        route = summary.get("route")
+        if route is not None:
+            s["runs with a route"] += 1
+            s["runs ending within 0.1 NM of the route"] += abs(route["final_cross_track_m"]) <= 185.2
     return s, checks, fails, by_type
 
 
@@ -77,6 +81,8 @@ def main():
               f"{share(s['stand-on targets manoeuvred for'], s['stand-on targets'])}; "
               f"Rule 17 failed for {s['stand-on: Rule 17 failed']}")
         print(f"- targets passed closer than 1.1 R: {share(s['closest below 1.1 R'], s['targets'])}")
+        print(f"- runs ending within 0.1 NM of the route: "
+              f"{share(s['runs ending within 0.1 NM of the route'], s['runs with a route'])}")
         print("- rule checks failed: " + ", ".join(
             f"Rule {rule} {share(fails[rule], checks[rule])}"
             for rule in sorted(checks, key=int)))
