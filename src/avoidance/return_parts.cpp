@@ -16,9 +16,6 @@ CourseSet no_return_courses(const TargetView& target, const OwnView& own,
   const Eigen::Vector2d relative = target.position_m - own.position_m;
   const double distance_m = relative.norm();
   ObstacleOptions options;
-  // A little beyond the tracker's DCPA limit, so that a course steered along the limit's edge
-  // does not graze the threshold as the geometry turns (an encounter of a few seconds).
-  constexpr double kBeyondRisk = 1.05;
   double radius_m = kBeyondRisk * std::max(settings.risk_dcpa_m, target.radius_m);
   // A circle the own ship is inside forbids exactly the closing courses (docs/model.md §4).
   if (opening) radius_m = std::max(radius_m, 2.0 * distance_m);

@@ -13,13 +13,18 @@
 
 namespace vochart::return_detail {
 
+/// The return keeps this factor beyond the tracker's DCPA limit, so that a course steered along
+/// a limit's edge does not graze the threshold as the geometry turns (an encounter of seconds).
+constexpr double kBeyondRisk = 1.05;
+
 /// The courses a return must not take for a ship it has met. `opening`: the ship is still held
 /// but its CPA is behind; every course that closes it (TCPA > 0) is forbidden, so that its CPA
 /// stays where it was until the tracker calls it passed. Otherwise (passed): the courses with
-/// DCPA below max(risk_dcpa_m, R) and the CPA ahead, and TCPA within `horizon_s` unless the ship
-/// is within `range_m`: the velocity obstacle of that radius, truncated beyond the range. With
-/// the risk thresholds (risk_tcpa_s, risk_range_m) these are the courses on which the tracker
-/// would see a new risk of collision.
+/// DCPA below kBeyondRisk · max(risk_dcpa_m, R) and the CPA ahead, and TCPA within `horizon_s`
+/// unless the ship is within `range_m` or within that radius (then every closing course): the
+/// velocity obstacle of that radius, truncated beyond the range. With the risk thresholds
+/// (risk_tcpa_s, risk_range_m) these are the courses on which the tracker would see a new risk of
+/// collision, with 5 % to spare.
 CourseSet no_return_courses(const TargetView& target, const OwnView& own,
                             const ColregSettings& settings, bool opening, double range_m,
                             double horizon_s);

@@ -54,10 +54,13 @@ bool near_an_end(const CourseSet& set, double course_deg, double tol_deg) {
 }  // namespace
 
 TEST_CASE(
-    "a passed ship forbids the return exactly the courses the tracker would see a new risk on",
+    "a passed ship forbids the return the courses the tracker would see a new risk on, with 5 % "
+    "to spare on the DCPA",
     "[avoidance][colreg-policy][return]") {
   std::mt19937 rng(7);
   const ColregSettings s;
+  ColregSettings spare = s;  // the oracle: the tracker's own test with the wider DCPA limit
+  spare.risk_dcpa_m *= return_detail::kBeyondRisk;
   std::size_t risky = 0, checked = 0;
   for (int n = 0; n < 400; ++n) {
     const RandomCase c = random_case(rng);
@@ -65,9 +68,11 @@ TEST_CASE(
         no_return_courses(c.target, c.own, s, false, s.risk_range_m, s.risk_tcpa_s);
     for (double course = 0.0; course < 360.0; course += 1.0) {
       if (near_an_end(forbidden, course, 1e-6)) continue;
-      const bool risk = risk_of_collision(geometry_on(c, course), c.target.radius_m, s);
+      const EncounterGeometry g = geometry_on(c, course);
+      const bool risk = risk_of_collision(g, c.target.radius_m, spare);
       INFO("case " << n << " course " << course);
       CHECK(forbidden.contains(course) == risk);
+      if (risk_of_collision(g, c.target.radius_m, s)) CHECK(forbidden.contains(course));
       risky += risk;
       ++checked;
     }
@@ -89,10 +94,14 @@ TEST_CASE(
     for (double course = 0.5; course < 360.0; course += 1.0) {
       if (near_an_end(forbidden, course, 1e-6)) continue;
       const EncounterGeometry g = geometry_on(c, course);
-      const bool closing = g.cpa.defined && g.cpa.tcpa_s > 0.0 &&
-                           g.cpa.dcpa_m < std::max(s.risk_dcpa_m, c.target.radius_m);
-      const bool at_once =
-          g.cpa.tcpa_s <= s.stand_on_action_tcpa_s || g.range_m <= s.stand_on_action_range_m;
+      const bool closing =
+          g.cpa.defined && g.cpa.tcpa_s > 0.0 &&
+          g.cpa.dcpa_m < return_detail::kBeyondRisk * std::max(s.risk_dcpa_m, c.target.radius_m);
+      // Within the circle itself (5 % beyond the range) every closing course counts.
+      const double circle_m =
+          return_detail::kBeyondRisk * std::max(s.risk_dcpa_m, c.target.radius_m);
+      const bool at_once = g.cpa.tcpa_s <= s.stand_on_action_tcpa_s ||
+                           g.range_m <= std::max(s.stand_on_action_range_m, circle_m);
       INFO("case " << n << " course " << course);
       CHECK(forbidden.contains(course) == (closing && at_once));
     }
