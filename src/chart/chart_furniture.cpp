@@ -9,6 +9,7 @@
 #include "frame_parts.hpp"
 #include "page_geometry.hpp"
 #include "vochart/core/angles.hpp"
+#include "vochart/core/time_text.hpp"
 #include "vochart/core/units.hpp"
 
 namespace vochart::chart::detail {
@@ -221,11 +222,12 @@ void draw_furniture(const FrameContext& c) {
   c.add(Layer::Text, "scale-bar:label", c.labels.fixed(s));
   c.labels.block({x0, y0, segments * seg_mm, bar_h});
 
-  // Panel label, top-right: "(b) t = 118.0 s"; replay frames between key frames (label '\0') show
-  // only the time.
-  const std::string time = "t = " + format_time(c.now.t_s);
-  Text label =
-      c.text(c.frame.label == '\0' ? time : fmt::format("({}) {}", c.frame.label, time), 1.0, true);
+  // Panel label, top-right: "(b) 1 min 58 s", as short as a journal's panel letter and time can
+  // be; replay frames between key frames (label '\0') show "t = 1 min 58 s".
+  const std::string time = compact_time_text(c.now.t_s);
+  Text label = c.text(
+      c.frame.label == '\0' ? "t = " + time : fmt::format("({}) {}", c.frame.label, time), 1.0,
+      true);
   label.anchor = {a.right_mm() - edge, a.y_mm + edge};
   label.align = Anchor::TopRight;
   label.backing = FillStyle{st.page, 0.85};

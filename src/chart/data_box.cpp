@@ -3,10 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "frame_parts.hpp"
 #include "page_geometry.hpp"
 #include "vochart/core/angles.hpp"
+#include "vochart/core/time_text.hpp"
 #include "vochart/core/units.hpp"
 
 namespace vochart::chart::detail {
@@ -33,24 +36,71 @@ Text make_text(const ChartStyle& st, std::string s, PointMm at, Anchor align, bo
   return t;
 }
 
+std::string tcpa_text(const ClosestApproach& cpa) {
+  // No relative motion: the range stays as it is and there is no time to a CPA.
+  if (!cpa.defined || !std::isfinite(cpa.tcpa_s)) return "—";
+  // Past the CPA the range grows; a navigator reads "opening", not a negative time (a target
+  // nearly parallel would read hours: "−264 min").
+  if (cpa.tcpa_s <= 0.0) return "opening";
+  // Beyond an hour a TCPA says no more than "not soon" (a near-parallel target reaches it only
+  // by a hair's difference in speed), and its digits would be noise.
+  if (std::round(cpa.tcpa_s) >= kTcpaShownS) return "≥ 1 h";
+  return compact_time_text(cpa.tcpa_s);
+}
+
 namespace {
 
-std::string format_tcpa(const ClosestApproach& cpa) {
-  if (!cpa.defined) return "—";
-  const double minutes = cpa.tcpa_s / 60.0;
-  // Whole minutes from 10 on, so that the value keeps clear of its label in the column.
-  const int decimals = std::abs(minutes) >= 9.95 ? 0 : 1;
-  return fmt::format("{}{:.{}f} min", minutes < -0.05 ? "−" : "", std::abs(minutes), decimals);
-}
+// One line of the data box: a name, then two label–value pairs (any part may be empty).
+struct Row {
+  std::string role, name, token;
+  bool bold = false;
+  std::string la, va, lb, vb;
+  std::string note;  ///< a line of its own under the row, from the first pair's column
+  std::string note_role;
+};
 
 }  // namespace
 
 void draw_data_box(const FrameContext& c, const RectMm& box) {
   const ChartStyle& st = c.style;
+  const Decision& dec = c.now.decision;
+  const double own_speed = c.result.scenario.own_ship.speed_mps;
+  const double turn = wrap_180(dec.demanded_course_deg - dec.course_deg);
+  std::vector<Row> rows;
+  rows.push_back({"data:time", "t", st.text, false, "", compact_time_text(c.now.t_s), "δ",
+                  fmt::format("{}{:.1f}°", c.now.own.rudder_deg < -0.05 ? "−" : "",
+                              std::abs(c.now.own.rudder_deg)),
+                  "", ""});
+  rows.push_back({"data:own", c.result.scenario.own_ship.name, st.own, true, "COG",
+                  format_course(c.now.own.course_deg), "SOG", format_speed(own_speed), "", ""});
+  rows.push_back({"data:demand", "", st.text, false, "ψd", format_course(dec.demanded_course_deg),
+                  "Δψ",
+                  fmt::format("{}{:.1f}°",
+                              turn < -0.05  ? "−"
+                              : turn > 0.05 ? "+"
+                                            : "",
+                              std::abs(turn)),
+                  "", ""});
+  const std::size_t own_rows = rows.size();
+  for (std::size_t i = 0; i < dec.targets.size(); ++i) {
+    const TargetAssessment& a = dec.targets[i];
+    const bool red = c.threat(i) || c.result.scenario.targets[i].is_static;
+    const std::string token = red ? st.danger : st.target;
+    const std::string role = "data:" + c.target_name(i);
+    rows.push_back({role, c.target_name(i), token, true, "BRG", format_course(a.bearing_deg), "RNG",
+                    format_nm(a.range_m), "", ""});
+    // Under it, why the decision leaves it out, as the policy recorded it.
+    rows.push_back({role + ":cpa", "", token, false, "CPA", format_nm(a.cpa.dcpa_m), "TCPA",
+                    tcpa_text(a.cpa), ignored_note(a), role + ":ignored"});
+  }
+
   panel(c.out, "data-box", box, st);
   const double line = 1.3 * st.text_mm;
   const double pad = st.gap_mm;
   const double s = st.text_mm / ChartStyle{}.text_mm;
+  const auto width = [&](const std::string& text, bool bold = false) {
+    return text.empty() ? 0.0 : c.metrics.width_mm(text, st.text_mm, bold);
+  };
   const double x0 = box.x_mm + pad;
   // Columns: name, then two label–value pairs with values right-aligned and a clear gap between.
   // The name column as wide as the longest name (own ship's and targets', bold), at least 9 mm.
@@ -59,67 +109,57 @@ void draw_data_box(const FrameContext& c, const RectMm& box) {
   for (const TargetSpec& t : c.result.scenario.targets)
     name_w = std::max(name_w, c.metrics.width_mm(t.name, st.text_mm, true));
   name_w += 1.5 * s;
-  const double pair_gap = 2.5 * s;
-  const double pair_w = (box.width_mm - 2 * pad - name_w - pair_gap) / 2;
-  const double x_a = x0 + name_w, x_a_end = x_a + pair_w;
+  const double pair_gap = 2.0 * s;
+  const double label_gap = 1.0 * s;  // at least, between a label and its value
+  // Each pair column as wide as its widest label and value need; what is left over is shared
+  // equally, so that a long TCPA ("12 min 34 s") takes room from the shorter courses.
+  // A first value without a label ("t   1 h 00 min 00 s") may reach into the name column.
+  double need_a = 0.0, need_b = 0.0;
+  for (const Row& r : rows) {
+    need_a = std::max(need_a, r.la.empty()
+                                  ? width(r.name, r.bold) + label_gap + width(r.va) - name_w
+                                  : width(r.la) + label_gap + width(r.va));
+    need_b = std::max(need_b, width(r.lb) + label_gap + width(r.vb));
+  }
+  const double room = box.width_mm - 2 * pad - name_w - pair_gap;
+  const double spare = std::max(0.0, room - need_a - need_b);
+  const double pair_a_w = room >= need_a + need_b ? need_a + spare / 2 : room / 2;
+  const double x_a = x0 + name_w, x_a_end = x_a + pair_a_w;
   const double x_b = x_a_end + pair_gap, x_b_end = box.right_mm() - pad;
   double y = box.y_mm + pad + line * 0.75;
-  auto row = [&](const std::string& role, const std::string& name, const std::string& token,
-                 bool bold, const std::string& la, const std::string& va, const std::string& lb,
-                 const std::string& vb) {
-    if (!name.empty()) {
-      Text t = make_text(st, name, {x0, y}, Anchor::BottomLeft, bold);
-      t.token = token;
-      c.out.add(Layer::Text, role + ":name", t);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const Row& r = rows[k];
+    if (!r.name.empty()) {
+      Text t = make_text(st, r.name, {x0, y}, Anchor::BottomLeft, r.bold);
+      t.token = r.token;
+      c.out.add(Layer::Text, r.role + ":name", t);
     }
-    if (!la.empty())
-      c.out.add(Layer::Text, role + ":a", make_text(st, la, {x_a, y}, Anchor::BottomLeft));
-    if (!va.empty())
-      c.out.add(Layer::Text, role + ":a-value",
-                make_text(st, va, {x_a_end, y}, Anchor::BottomRight));
-    if (!lb.empty())
-      c.out.add(Layer::Text, role + ":b", make_text(st, lb, {x_b, y}, Anchor::BottomLeft));
-    if (!vb.empty())
-      c.out.add(Layer::Text, role + ":b-value",
-                make_text(st, vb, {x_b_end, y}, Anchor::BottomRight));
+    if (!r.la.empty())
+      c.out.add(Layer::Text, r.role + ":a", make_text(st, r.la, {x_a, y}, Anchor::BottomLeft));
+    if (!r.va.empty())
+      c.out.add(Layer::Text, r.role + ":a-value",
+                make_text(st, r.va, {x_a_end, y}, Anchor::BottomRight));
+    if (!r.lb.empty())
+      c.out.add(Layer::Text, r.role + ":b", make_text(st, r.lb, {x_b, y}, Anchor::BottomLeft));
+    if (!r.vb.empty())
+      c.out.add(Layer::Text, r.role + ":b-value",
+                make_text(st, r.vb, {x_b_end, y}, Anchor::BottomRight));
     y += line;
-  };
-  const Decision& dec = c.now.decision;
-  const double own_speed = c.result.scenario.own_ship.speed_mps;
-  row("data:time", "t", st.text, false, "", format_time(c.now.t_s), "δ",
-      fmt::format("{}{:.1f}°", c.now.own.rudder_deg < -0.05 ? "−" : "",
-                  std::abs(c.now.own.rudder_deg)));
-  row("data:own", c.result.scenario.own_ship.name, st.own, true, "COG",
-      format_course(c.now.own.course_deg), "SOG", format_speed(own_speed));
-  const double turn = wrap_180(dec.demanded_course_deg - dec.course_deg);
-  row("data:demand", "", st.text, false, "ψd", format_course(dec.demanded_course_deg), "Δψ",
-      fmt::format("{}{:.1f}°",
-                  turn < -0.05  ? "−"
-                  : turn > 0.05 ? "+"
-                                : "",
-                  std::abs(turn)));
-  const double rule_y = y - line + 0.45 * line;
-  c.out.add(Layer::FurnitureContent, "data:rule",
-            Path{{{box.x_mm + pad, rule_y}, {box.right_mm() - pad, rule_y}},
-                 false,
-                 stroke(st.border, st.thin_mm),
-                 std::nullopt});
-  y += 0.3 * line;
-  for (std::size_t i = 0; i < dec.targets.size(); ++i) {
-    const TargetAssessment& a = dec.targets[i];
-    const bool red = c.threat(i) || c.result.scenario.targets[i].is_static;
-    const std::string token = red ? st.danger : st.target;
-    const std::string role = "data:" + c.target_name(i);
-    row(role, c.target_name(i), token, true, "BRG", format_course(a.bearing_deg), "RNG",
-        format_nm(a.range_m));
-    row(role + ":cpa", "", token, false, "CPA", format_nm(a.cpa.dcpa_m), "TCPA",
-        format_tcpa(a.cpa));
-    // Why the decision leaves it out, as the policy recorded it.
-    if (const std::string note = ignored_note(a); !note.empty()) {
-      Text t = make_text(st, note, {x_a, y}, Anchor::BottomLeft);
+    if (!r.note.empty()) {
+      Text t = make_text(st, r.note, {x_a, y}, Anchor::BottomLeft);
       t.token = st.text_secondary;
-      c.out.add(Layer::Text, role + ":ignored", t);
+      c.out.add(Layer::Text, r.note_role, t);
       y += line;
+    }
+    if (k + 1 == own_rows) {
+      // A rule between the own ship's rows and the targets'.
+      const double rule_y = y - line + 0.45 * line;
+      c.out.add(Layer::FurnitureContent, "data:rule",
+                Path{{{box.x_mm + pad, rule_y}, {box.right_mm() - pad, rule_y}},
+                     false,
+                     stroke(st.border, st.thin_mm),
+                     std::nullopt});
+      y += 0.3 * line;
     }
   }
 }

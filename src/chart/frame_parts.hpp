@@ -45,11 +45,15 @@ StrokeStyle stroke(const std::string& token, double width_mm, std::vector<double
                    double opacity = 1.0);
 /// S-52 transparency level n (0..3): opacity 1 − 0.25·n.
 FillStyle fill(const std::string& token, int transparency = 0);
-/// Short English formats with units (ECDIS abbreviations).
+/// Short English formats with units (ECDIS abbreviations). Times are core's compact_time_text
+/// (docs/chart-conventions.md "Times").
 std::string format_course(double deg);  ///< "012.3°"
-std::string format_time(double t_s);    ///< "118.0 s"
 std::string format_nm(double m);        ///< "2.31 NM"
 std::string format_speed(double mps);   ///< "11.8 kn"
+/// A data-box TCPA cell (docs/chart-conventions.md "Times"): "4 min 12 s", "opening" once the
+/// CPA is past, "≥ 1 h" from kTcpaShownS (rounded to whole seconds), "—" without relative motion.
+std::string tcpa_text(const ClosestApproach& cpa);
+inline constexpr double kTcpaShownS = 3600.0;
 
 // Layers, in drawing order (each adds to its own Layer, so call order matters only for labels).
 void draw_sea(const FrameContext& c);

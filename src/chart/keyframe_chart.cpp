@@ -28,7 +28,6 @@ std::string format_course(double deg) {
   const double d = std::round(wrap_360(deg) * 10.0) / 10.0;
   return fmt::format("{:05.1f}°", d >= 360.0 ? 0.0 : d);
 }
-std::string format_time(double t_s) { return fmt::format("{:.1f} s", t_s); }
 std::string format_nm(double m) { return fmt::format("{:.2f} NM", m_to_nm(m)); }
 std::string format_speed(double mps) { return fmt::format("{:.1f} kn", mps_to_knots(mps)); }
 

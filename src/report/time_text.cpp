@@ -1,7 +1,5 @@
 #include "vochart/report/time_text.hpp"
 
-#include <fmt/format.h>
-
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -16,23 +14,6 @@ bool is_digit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0;
 bool is_word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_'; }
 
 }  // namespace
-
-std::string time_text(double t_s) {
-  if (!std::isfinite(t_s)) return "–";
-  const double magnitude_s = std::fabs(t_s);
-  // Beyond any run (and beyond exact integers in a double): no clock, just seconds.
-  if (magnitude_s >= 1e12) return fmt::format("{:.3g} s", t_s);
-  const long long tenths = std::llround(magnitude_s * 10.0);
-  const long long whole = std::llround(magnitude_s);
-  const std::string_view sign = whole == 0 && tenths == 0 ? "" : t_s < 0 ? kMinus : "";
-  if (tenths < 100 && tenths % 10 != 0)
-    return fmt::format("{}{}.{} s", sign, tenths / 10, tenths % 10);
-  if (whole < 60) return fmt::format("{}{} s", sign, whole);
-  const long long h = whole / 3600, min = whole / 60 % 60, s = whole % 60;
-  const std::string clock = h > 0 ? fmt::format("{} h {:02d} min {:02d} s", h, min, s)
-                                  : fmt::format("{} min {:02d} s", min, s);
-  return fmt::format("{}{} ({}{} s)", sign, clock, sign, whole);
-}
 
 std::string with_time_text(std::string_view sentence) {
   std::string out;

@@ -9,6 +9,7 @@
 
 #include "mesh_building.hpp"
 #include "spacetime_parts.hpp"
+#include "vochart/core/time_text.hpp"
 #include "vochart/core/units.hpp"
 #include "vochart/scene3d/palette.hpp"
 
@@ -37,8 +38,9 @@ std::vector<std::vector<const KeyFrame*>> group_by_time(const SimResult& r) {
   return groups;
 }
 
-/// "(a)  0.0 min", "(c, d)  12.3 min", or with a span when the merged times differ in the label's
-/// precision: "(c, d)  12.3–12.5 min".
+/// "(a)  0 s", "(c, d)  12 min 18 s", or with a span when the merged times differ in the label's
+/// precision: "(c, d)  12 min 18 s–12 min 30 s" (the figures' compact time,
+/// docs/chart-conventions.md "Times").
 std::string group_label(const std::vector<const KeyFrame*>& group) {
   std::string names = "(";
   for (std::size_t i = 0; i < group.size(); ++i) {
@@ -46,9 +48,9 @@ std::string group_label(const std::vector<const KeyFrame*>& group) {
     names += group[i]->label;
   }
   names += ")  ";
-  const std::string first = format_number(group.front()->t_s / 60.0, 0.1);
-  const std::string last = format_number(group.back()->t_s / 60.0, 0.1);
-  return names + (first == last ? first : first + "\u2013" + last) + " min";
+  const std::string first = compact_time_text(group.front()->t_s);
+  const std::string last = compact_time_text(group.back()->t_s);
+  return names + (first == last ? first : first + "\u2013" + last);
 }
 
 }  // namespace

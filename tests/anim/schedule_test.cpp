@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <cstdio>
 #include <set>
 
 #include "support/generated_encounters.hpp"
 #include "support/runs.hpp"
 #include "vochart/chart/keyframe_chart.hpp"
 #include "vochart/core/check.hpp"
+#include "vochart/core/time_text.hpp"
 #include "vochart/core/errors.hpp"
 
 using namespace vochart;
@@ -131,9 +131,7 @@ TEST_CASE("a replay frame is labelled with its time alone", "[anim][schedule]") 
     REQUIRE(items.size() == 1);
     const auto* text = std::get_if<chart::Text>(&items.front()->shape);
     REQUIRE(text != nullptr);
-    char expected[32];
-    std::snprintf(expected, sizeof expected, "t = %.1f s", frames[i].t_s);
-    CHECK(text->text == expected);
+    CHECK(text->text == "t = " + compact_time_text(frames[i].t_s));  // the figures' format
   }
 }
 

@@ -158,11 +158,11 @@ TEST_CASE("the report's replay player steps to a frame and shows its time", "[br
     return text;
   };
   // The frame nearest (b) shows its own time and names the key frame it stands for.
-  const std::string expected_b = shown("t = " + vochart::report::time_text(frames[at_b].t_s)) +
+  const std::string expected_b = shown("t = " + vochart::time_text(frames[at_b].t_s)) +
                                  "</span>\n<span id=\"player-key\" class=\"muted\">" +
-                                 shown("key frame (b) at " + vochart::report::time_text(b.t_s));
+                                 shown("key frame (b) at " + vochart::time_text(b.t_s));
   const std::size_t plain = at_b + 1;
-  const std::string expected_plain = shown("t = " + vochart::report::time_text(frames[plain].t_s)) +
+  const std::string expected_plain = shown("t = " + vochart::time_text(frames[plain].t_s)) +
                                      "</span>\n<span id=\"player-key\" class=\"muted\">";
 
   for (const auto& [index, text] :

@@ -15,6 +15,7 @@
 #include "vochart/chart/palette.hpp"
 #include "vochart/chart/plots.hpp"
 #include "vochart/chart/study_plots.hpp"
+#include "vochart/core/time_text.hpp"
 #include "vochart/io/scenario_loader.hpp"
 #include "vochart/sim/simulator.hpp"
 
@@ -135,8 +136,13 @@ TEST_CASE("print presets make journal figures of every shipped and generated enc
       };
       CHECK(ends_with(value(":b-value"), " " + unit_of(PlotKind::Range)));     // RNG
       CHECK(ends_with(value(":cpa:a-value"), " " + unit_of(PlotKind::Dcpa)));  // CPA
-      const std::string tcpa = value(":cpa:b-value");
-      if (tcpa != "—") CHECK(ends_with(tcpa, " " + unit_of(PlotKind::Tcpa)));  // TCPA
+      // TCPA: the plot in minutes, the cell in the figures' time format (minutes and seconds)
+      // while the target closes within the hour.
+      CHECK(unit_of(PlotKind::Tcpa) == "min");
+      const ClosestApproach& cpa =
+          r.instants[r.keyframes.front().instant].decision.targets.front().cpa;
+      if (cpa.defined && cpa.tcpa_s > 0.0 && std::round(cpa.tcpa_s) < 3600.0)
+        CHECK(value(":cpa:b-value") == compact_time_text(cpa.tcpa_s));
     }
   }
   SECTION("TCPA beyond the plot's range is said at the axis, and only then") {

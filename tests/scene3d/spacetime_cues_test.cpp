@@ -12,6 +12,7 @@
 #include "vochart/chart/palette.hpp"
 #include "vochart/chart/text_metrics.hpp"
 #include "vochart/core/errors.hpp"
+#include "vochart/core/time_text.hpp"
 #include "vochart/core/units.hpp"
 #include "vochart/scene3d/spacetime_builder.hpp"
 
@@ -40,7 +41,7 @@ std::size_t slices(const Scene& scene) {
 std::vector<const Label*> key_frame_labels(const Scene& scene) {
   std::vector<const Label*> out;
   for (const auto& label : scene.labels)
-    if (label.text.rfind("(", 0) == 0 && label.text.find(" min") != std::string::npos)
+    if (label.text.rfind("(", 0) == 0 && label.text.ends_with(" s"))
       out.push_back(&label);
   return out;
 }
@@ -77,15 +78,14 @@ TEST_CASE("two key frames at one time share one slice and one label naming both"
   CHECK(slices(scene) == before - 1);
   const auto labels = key_frame_labels(scene);
   REQUIRE(labels.size() == 3);
-  const std::string minutes = format_number(result.keyframes[1].t_s / 60.0, 0.1);
-  CHECK(labels[1]->text == "(b, c)  " + minutes + " min");
+  CHECK(labels[1]->text == "(b, c)  " + compact_time_text(result.keyframes[1].t_s));
 }
 
 TEST_CASE("key frames closer than the merge distance share a slice whose label spans their times",
           "[scene3d][keyframes]") {
   SimResult result = test::paper_run(2);
   const double merge_s = kKeyFrameMergeFraction * result.instants.back().t_s;
-  REQUIRE(merge_s > 6.0);  // wide enough that a 0.1 min difference fits inside it
+  REQUIRE(merge_s > 6.0);  // wide enough that a 6 s difference fits inside it
   result.keyframes[2].t_s = result.keyframes[1].t_s + 6.0;
   result.keyframes[2].instant = result.instant_at(result.keyframes[2].t_s);
   const Scene scene = build_spacetime_scene(result, {}, day());
@@ -93,8 +93,8 @@ TEST_CASE("key frames closer than the merge distance share a slice whose label s
   REQUIRE(labels.size() == 3);
   CHECK_THAT(labels[1]->text, Contains("(b, c)"));
   CHECK_THAT(labels[1]->text,
-             Contains(format_number(result.keyframes[1].t_s / 60.0, 0.1) + "\u2013" +
-                      format_number(result.keyframes[2].t_s / 60.0, 0.1) + " min"));
+             Contains(compact_time_text(result.keyframes[1].t_s) + "\u2013" +
+                      compact_time_text(result.keyframes[2].t_s)));
 }
 
 TEST_CASE("in every generated encounter each slice stands for key frames of one time",
