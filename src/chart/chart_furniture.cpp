@@ -225,9 +225,9 @@ void draw_furniture(const FrameContext& c) {
   // Panel label, top-right: "(b) 1 min 58 s", as short as a journal's panel letter and time can
   // be; replay frames between key frames (label '\0') show "t = 1 min 58 s".
   const std::string time = compact_time_text(c.now.t_s);
-  Text label = c.text(
-      c.frame.label == '\0' ? "t = " + time : fmt::format("({}) {}", c.frame.label, time), 1.0,
-      true);
+  Text label =
+      c.text(c.frame.label == '\0' ? "t = " + time : fmt::format("({}) {}", c.frame.label, time),
+             1.0, true);
   label.anchor = {a.right_mm() - edge, a.y_mm + edge};
   label.align = Anchor::TopRight;
   label.backing = FillStyle{st.page, 0.85};

@@ -116,9 +116,9 @@ void draw_data_box(const FrameContext& c, const RectMm& box) {
   // A first value without a label ("t   1 h 00 min 00 s") may reach into the name column.
   double need_a = 0.0, need_b = 0.0;
   for (const Row& r : rows) {
-    need_a = std::max(need_a, r.la.empty()
-                                  ? width(r.name, r.bold) + label_gap + width(r.va) - name_w
-                                  : width(r.la) + label_gap + width(r.va));
+    need_a =
+        std::max(need_a, r.la.empty() ? width(r.name, r.bold) + label_gap + width(r.va) - name_w
+                                      : width(r.la) + label_gap + width(r.va));
     need_b = std::max(need_b, width(r.lb) + label_gap + width(r.vb));
   }
   const double room = box.width_mm - 2 * pad - name_w - pair_gap;

@@ -28,9 +28,9 @@ std::string written(double t_s, bool with_seconds) {
     std::snprintf(buffer, sizeof buffer, "%s%lld s", sign, whole);
   } else {
     const long long h = whole / 3600, min = whole / 60 % 60, s = whole % 60;
-    const int n = h > 0 ? std::snprintf(buffer, sizeof buffer, "%s%lld h %02lld min %02lld s", sign, h,
-                                  min, s)
-                  : std::snprintf(buffer, sizeof buffer, "%s%lld min %02lld s", sign, min, s);
+    const int n = h > 0 ? std::snprintf(buffer, sizeof buffer, "%s%lld h %02lld min %02lld s", sign,
+                                        h, min, s)
+                        : std::snprintf(buffer, sizeof buffer, "%s%lld min %02lld s", sign, min, s);
     if (with_seconds && n > 0)
       std::snprintf(buffer + n, sizeof buffer - static_cast<std::size_t>(n), " (%s%lld s)", sign,
                     whole);

@@ -9,8 +9,8 @@
 #include "support/runs.hpp"
 #include "vochart/chart/keyframe_chart.hpp"
 #include "vochart/core/check.hpp"
-#include "vochart/core/time_text.hpp"
 #include "vochart/core/errors.hpp"
+#include "vochart/core/time_text.hpp"
 
 using namespace vochart;
 using vochart::test::paper_run;

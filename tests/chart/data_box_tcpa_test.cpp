@@ -139,8 +139,7 @@ TEST_CASE("a target without relative motion has no TCPA: '—'", "[chart][data-b
   CHECK(detail::tcpa_text({true, std::nan(""), 0.0}) == "—");
 }
 
-TEST_CASE("constructed targets on a chart show the TCPA a navigator expects",
-          "[chart][data-box]") {
+TEST_CASE("constructed targets on a chart show the TCPA a navigator expects", "[chart][data-box]") {
   struct Case {
     const char* what;
     Scenario scenario;
@@ -171,7 +170,8 @@ TEST_CASE("every TCPA cell of every shipped and generated run follows the rule",
   std::vector<SimResult> runs;
   for (const auto& f : test::shipped_scenario_files())
     runs.push_back(simulate(io::load_scenario_file(f)));
-  for (const GeneratedScenario& g : test::generated_encounters()) runs.push_back(simulate(g.scenario));
+  for (const GeneratedScenario& g : test::generated_encounters())
+    runs.push_back(simulate(g.scenario));
   int opening = 0, times = 0;
   for (const SimResult& r : runs) {
     INFO(r.scenario.name);

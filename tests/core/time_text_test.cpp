@@ -116,7 +116,6 @@ TEST_CASE("every time from −2 h to 2 h reads back as its rounded seconds", "[c
   }
 }
 
-
 TEST_CASE("the compact time of a figure cell is the full time without the seconds in brackets",
           "[core][time]") {
   CHECK(compact_time_text(0.0) == "0 s");

@@ -90,9 +90,9 @@ TEST_CASE("each key frame is a mark on the player's timeline that seeks to its f
     CHECK(marks[i].top_em == Approx(1.2));  // far apart: one row
   }
   // In the page's time format (docs/reports.md), number and unit bound by no-break spaces.
-  const std::string title =
-      "title=\"key frame (b) at t = " + report::bind_units(time_text(122.8)) +
-      ": first action (frame at " + report::bind_units(time_text(125.0)) + ")\"";
+  const std::string title = "title=\"key frame (b) at t = " + report::bind_units(time_text(122.8)) +
+                            ": first action (frame at " + report::bind_units(time_text(125.0)) +
+                            ")\"";
   CHECK(html.find(title) != std::string::npos);
   CHECK(html.find("The marks (a), (b), (c) and (d) under the timeline are the key frames") !=
         std::string::npos);

@@ -41,8 +41,7 @@ std::size_t slices(const Scene& scene) {
 std::vector<const Label*> key_frame_labels(const Scene& scene) {
   std::vector<const Label*> out;
   for (const auto& label : scene.labels)
-    if (label.text.rfind("(", 0) == 0 && label.text.ends_with(" s"))
-      out.push_back(&label);
+    if (label.text.rfind("(", 0) == 0 && label.text.ends_with(" s")) out.push_back(&label);
   return out;
 }
 
@@ -92,9 +91,8 @@ TEST_CASE("key frames closer than the merge distance share a slice whose label s
   const auto labels = key_frame_labels(scene);
   REQUIRE(labels.size() == 3);
   CHECK_THAT(labels[1]->text, Contains("(b, c)"));
-  CHECK_THAT(labels[1]->text,
-             Contains(compact_time_text(result.keyframes[1].t_s) + "\u2013" +
-                      compact_time_text(result.keyframes[2].t_s)));
+  CHECK_THAT(labels[1]->text, Contains(compact_time_text(result.keyframes[1].t_s) + "\u2013" +
+                                       compact_time_text(result.keyframes[2].t_s)));
 }
 
 TEST_CASE("in every generated encounter each slice stands for key frames of one time",
