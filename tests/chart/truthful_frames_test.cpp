@@ -14,6 +14,7 @@
 #include "support/shipped_scenarios.hpp"
 #include "vochart/chart/composite.hpp"
 #include "vochart/chart/keyframe_chart.hpp"
+#include "vochart/core/angles.hpp"
 #include "vochart/io/scenario_loader.hpp"
 #include "vochart/sim/simulator.hpp"
 
@@ -360,9 +361,62 @@ TEST_CASE("labels overlap neither each other nor any symbol, and sit by what the
   check_labels(false);
 }
 
-// Known to fail in a few crowded panels (a 2 × 2 of 40 mm panels, or slide panels beside their
-// insets) where no free place is found within 12 em: the placer then takes the least overlap.
+// The crowded ones: a 2 × 2 of 40 mm panels, or slide panels beside their insets.
 TEST_CASE("labels in the single-column and slide composites are as clear as in the others",
-          "[chart][truthful][!mayfail]") {
+          "[chart][truthful]") {
   check_labels(true);
+}
+
+TEST_CASE("the rose's course labels name their marks, and give way only in a crowded composite",
+          "[chart][truthful]") {
+  std::map<std::string, std::pair<int, int>> missing;  // figure kind → panels, panels without
+  int apart = 0, same_course = 0;
+  for (const Figure& fig : all_figures()) {
+    const SimResult& r = run_of(fig);
+    const std::string kind = fig.name.substr(fig.name.rfind(' ') + 1);
+    for (const auto& [prefix, frame] : fig.panels) {
+      if (!item(fig.list, prefix + "own-ship")) continue;
+      INFO(fig.name << " " << prefix);
+      const Decision& d = r.instants[frame->instant].decision;
+      const bool same = std::abs(wrap_180(d.demanded_course_deg - d.course_deg)) < 0.05;
+      const Item* psi = item(fig.list, prefix + "label:psi");
+      const Item* psi_d = item(fig.list, prefix + "label:psi-d");
+      if (psi) CHECK(std::get<Text>(psi->shape).text == (same ? "ψ = ψd" : "ψ"));
+      if (psi_d) CHECK(std::get<Text>(psi_d->shape).text == "ψd");
+      if (same) CHECK(psi_d == nullptr);
+      // Next to the ψd wedge's tip, or joined to it.
+      if (psi_d && !item(fig.list, prefix + "leader:psi-d")) {
+        const Path& wedge = std::get<Path>(item(fig.list, prefix + "rose:psi-d")->shape);
+        const Text& t = std::get<Text>(psi_d->shape);
+        CHECK(distance_to(wedge.points.front(), text_box(t, default_text_metrics())) <=
+              2.0 * t.size_mm);
+      }
+      auto& [panels, without] = missing[kind.starts_with("composite-") ? kind : "frame"];
+      ++panels;
+      if (!psi || (!same && !psi_d)) {
+        // The legend names the marks a label was left off.
+        bool named = false;
+        for (const Item* legend : fig.list.find_all("legend:"))
+          if (const auto* text = std::get_if<Text>(&legend->shape))
+            named = named || text->text == "ψ course, ψd demand";
+        CHECK(named);
+        ++without;
+      }
+      if (psi && psi_d) ++apart;
+      if (psi && same) ++same_course;
+    }
+  }
+  CHECK(apart > 100);
+  CHECK(same_course > 100);
+  // At display size every key frame names both marks; a print or slide composite may leave them
+  // to the legend in a few crowded panels, never in more than one panel in twenty.
+  for (const auto& [kind, counts] : missing) {
+    INFO(kind << ": " << counts.second << " of " << counts.first
+              << " panels without a course label");
+    CHECK(counts.first > 150);
+    if (kind == "frame")
+      CHECK(counts.second == 0);
+    else
+      CHECK(counts.second * 20 <= counts.first);
+  }
 }
