@@ -10,8 +10,7 @@
 #include <map>
 
 #include "page_geometry.hpp"
-#include "support/generated_encounters.hpp"
-#include "support/shipped_scenarios.hpp"
+#include "support/chart_figures.hpp"
 #include "vochart/chart/composite.hpp"
 #include "vochart/chart/keyframe_chart.hpp"
 #include "vochart/core/angles.hpp"
@@ -23,67 +22,10 @@ using namespace vochart::chart;
 
 namespace {
 
-// The shipped scenarios, the generated set, and the generated crossings from port run with the
-// colreg policy (so that a target is ignored while standing on).
-const std::vector<SimResult>& runs() {
-  static const std::vector<SimResult> out = [] {
-    std::vector<SimResult> r;
-    for (const auto& f : test::shipped_scenario_files())
-      r.push_back(simulate(io::load_scenario_file(f)));
-    for (const GeneratedScenario& g : test::generated_encounters()) {
-      r.push_back(simulate(g.scenario));
-      Scenario colreg = g.scenario;
-      colreg.avoidance.policy = PolicyKind::Colreg;
-      colreg.name += "-colreg";
-      r.push_back(simulate(colreg));
-    }
-    return r;
-  }();
-  return out;
-}
-
-struct Figure {
-  std::string name;
-  DisplayList list;
-  std::vector<std::pair<std::string, const KeyFrame*>> panels;  ///< role prefix, frame
-};
-
-// Every chart figure of a run: its key frames and the composites of the three presets.
-std::vector<Figure> figures(const SimResult& r) {
-  std::vector<Figure> out;
-  for (const KeyFrame& f : r.keyframes)
-    out.push_back({std::string("frame-") + f.label, build_keyframe(r, f), {{"", &f}}});
-  for (const char* size : {"single", "double", "slide"}) {
-    Figure fig{
-        std::string("composite-") + size, build_composite(r, r.keyframes, figure_preset(size)), {}};
-    for (const KeyFrame& f : r.keyframes)
-      fig.panels.emplace_back(std::string(1, f.label) + "/", &f);
-    out.push_back(std::move(fig));
-  }
-  return out;
-}
-
-const std::vector<Figure>& all_figures() {
-  static const std::vector<Figure> out = [] {
-    std::vector<Figure> figs;
-    for (const SimResult& r : runs()) {
-      for (Figure& f : figures(r)) {
-        f.name = r.scenario.name + " " + f.name;
-        figs.push_back(std::move(f));
-      }
-    }
-    return figs;
-  }();
-  return out;
-}
-
-const SimResult& run_of(const Figure& fig) {
-  for (const SimResult& r : runs()) {
-    if (fig.name.starts_with(r.scenario.name + " ")) return r;
-  }
-  FAIL("no run for " << fig.name);
-  return runs().front();
-}
+using Figure = test::ChartFigure;
+const std::vector<SimResult>& runs() { return test::chart_runs(); }
+const std::vector<Figure>& all_figures() { return test::all_chart_figures(); }
+using test::run_of;
 
 RectMm bounds(const Item& item) { return shape_bounds(item.shape, default_text_metrics()); }
 
