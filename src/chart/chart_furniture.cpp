@@ -176,60 +176,32 @@ ScaleBar scale_bar_for(double mm_per_m, double size_scale, double max_mm) {
 
 void draw_furniture(const FrameContext& c) {
   const RectMm& a = c.view.area();
-  const ChartStyle& st = c.style;
-  const double edge = 3.0 * std::max(st.text_mm / ChartStyle{}.text_mm, 0.5);
-
-  // North arrow, top-left: a filled half-arrow and "N" under it, so it reads at any size.
-  const double len = 2.6 * st.text_mm;
-  const PointMm tip{a.x_mm + edge + 0.45 * len, a.y_mm + edge};
-  const PointMm base{tip.x_mm, tip.y_mm + len};
-  const double half = 0.28 * len;
-  c.add(Layer::Furniture, "north-arrow",
-        Path{{tip,
-              {tip.x_mm + half, base.y_mm},
-              {tip.x_mm, base.y_mm - 0.3 * len},
-              {tip.x_mm - half, base.y_mm}},
-             true,
-             stroke(st.text, st.thin_mm),
-             fill(st.text)});
-  Text n = c.text("N", 1.0, true);
-  n.anchor = {tip.x_mm, base.y_mm + st.gap_mm};
-  n.align = Anchor::Top;
-  c.add(Layer::Text, "north-arrow:label", c.labels.fixed(n));
-  c.labels.block({tip.x_mm - half - 0.5, tip.y_mm - 0.5, 2 * half + 1.0, len + 1.0});
-
-  // Scale bar, bottom-left: a round length near kScaleBarMm (scaled with the text).
-  const ScaleBar bar =
-      scale_bar_for(c.view.mm_per_m(), st.text_mm / ChartStyle{}.text_mm, 0.4 * a.width_mm);
-  const double bar_m = bar.length_m;
-  const int segments = bar.segments;
-  const double seg_mm = bar_m * c.view.mm_per_m() / segments;
-  const double bar_h = 1.6 * st.thin_mm / kPenUnitMm;
-  const double x0 = a.x_mm + edge, y0 = a.bottom_mm() - edge - bar_h;
-  for (int k = 0; k < segments; ++k) {
-    const double x = x0 + k * seg_mm;
-    c.add(Layer::Furniture, "scale-bar",
-          Path{{{x, y0}, {x + seg_mm, y0}, {x + seg_mm, y0 + bar_h}, {x, y0 + bar_h}},
-               true,
-               stroke(st.scale_bar_b, st.thin_mm * 0.5),
-               fill(k % 2 == 0 ? st.scale_bar_a : st.scale_bar_b)});
+  // The run's key frames share one choice, so that a composite's panels agree; a frame of its
+  // own (a replay's, or one asked for by time) falls back on what is free in it alone.
+  std::vector<KeyFrame> frames = c.result.keyframes;
+  const bool among = std::any_of(frames.begin(), frames.end(), [&](const KeyFrame& f) {
+    return f.instant == c.frame.instant && f.label == c.frame.label;
+  });
+  if (!among) frames.push_back(c.frame);
+  CornerChoice choice = furniture_corners(c.result, frames, c.view, c.style, c.metrics);
+  if (choice.symbols_hidden > 0 && frames.size() > 1) {
+    const CornerChoice alone =
+        furniture_corners(c.result, std::span(&c.frame, 1), c.view, c.style, c.metrics);
+    if (alone.symbols_hidden < choice.symbols_hidden) choice = alone;
   }
-  Text s = c.text(bar.label);
-  s.anchor = {x0, y0 - st.gap_mm};
-  s.align = Anchor::BottomLeft;
-  s.token = st.text_secondary;
-  c.add(Layer::Text, "scale-bar:label", c.labels.fixed(s));
-  c.labels.block({x0, y0, segments * seg_mm, bar_h});
-
-  // Panel label, top-right: "(b) t = 118.0 s"; replay frames between key frames (label '\0') show
-  // only the time.
-  const std::string time = "t = " + format_time(c.now.t_s);
-  Text label =
-      c.text(c.frame.label == '\0' ? time : fmt::format("({}) {}", c.frame.label, time), 1.0, true);
-  label.anchor = {a.right_mm() - edge, a.y_mm + edge};
-  label.align = Anchor::TopRight;
-  label.backing = FillStyle{st.page, 0.85};
-  c.add(Layer::Text, "panel-label", c.labels.fixed(label));
+  const FurnitureCorners& at = choice.corners;
+  for (const FurnitureItem& item :
+       {north_arrow_at(a, c.style, c.metrics, at.north),
+        scale_bar_at(a, c.style, c.view, c.metrics, at.scale),
+        panel_label_at(a, c.style, c.metrics, panel_label_text(c.frame, c.now.t_s), at.label)}) {
+    for (const FurniturePiece& p : item.pieces) {
+      if (const auto* t = std::get_if<Text>(&p.shape))
+        c.add(p.layer, p.role, c.labels.fixed(*t));
+      else
+        c.add(p.layer, p.role, p.shape);
+    }
+    for (const RectMm& b : item.blocks) c.labels.block(b);
+  }
 }
 
 }  // namespace vochart::chart::detail

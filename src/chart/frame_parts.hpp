@@ -2,7 +2,9 @@
 // The parts of a key-frame chart, one function per layer group, sharing one context.
 
 #include <optional>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "label_placer.hpp"
 #include "vochart/chart/keyframe_chart.hpp"
@@ -76,8 +78,52 @@ struct ScaleBar {
   std::string label;  ///< "1 NM"
 };
 ScaleBar scale_bar_for(double mm_per_m, double size_scale, double max_mm);
-/// North arrow top-left, scale bar bottom-left, panel label top-right; blocks their boxes.
+/// North arrow, scale bar and panel label, each in a corner that no ship, rose or safety circle of
+/// the run's key frames (or, failing that, of this frame) reaches; blocks their boxes.
 void draw_furniture(const FrameContext& c);
+
+/// The corners of a chart, in the order of the enumerators' values.
+enum class Corner { TopLeft = 0, TopRight = 1, BottomLeft = 2, BottomRight = 3 };
+struct FurnitureCorners {
+  Corner north = Corner::TopLeft;
+  Corner scale = Corner::BottomLeft;
+  Corner label = Corner::TopRight;
+};
+struct FurniturePiece {
+  Layer layer;
+  std::string role;
+  Shape shape;
+};
+/// One furniture item placed in its corner: its shapes, their bounds, and the boxes it keeps
+/// labels out of (its texts are fixed labels besides).
+struct FurnitureItem {
+  std::vector<FurniturePiece> pieces;
+  RectMm box;
+  std::vector<RectMm> blocks;
+};
+/// How far furniture sits in from the chart's border.
+double furniture_edge_mm(const ChartStyle& st);
+FurnitureItem north_arrow_at(const RectMm& area, const ChartStyle& st, const TextMetrics& metrics,
+                             Corner corner);
+FurnitureItem scale_bar_at(const RectMm& area, const ChartStyle& st, const Viewport& view,
+                           const TextMetrics& metrics, Corner corner);
+FurnitureItem panel_label_at(const RectMm& area, const ChartStyle& st, const TextMetrics& metrics,
+                             const std::string& label, Corner corner);
+/// "(b) t = 118.0 s"; replay frames between key frames (label '\0') show only the time.
+std::string panel_label_text(const KeyFrame& frame, double t_s);
+/// The boxes of the own ship's rose, the target and hazard symbols and the safety circles at
+/// one instant (those that reach the chart), as drawn with `st` in `view`.
+std::vector<RectMm> symbol_boxes(const SimResult& result, std::size_t instant, const Viewport& view,
+                                 const ChartStyle& st);
+struct CornerChoice {
+  FurnitureCorners corners;
+  int symbols_hidden = 0;  ///< symbol boxes the furniture meets (0: every item is over free sea)
+};
+/// The furniture corners for the charts of `frames` in `view`: those hiding the fewest symbols,
+/// and of those the nearest to the usual ones.
+CornerChoice furniture_corners(const SimResult& result, std::span<const KeyFrame> frames,
+                               const Viewport& view, const ChartStyle& st,
+                               const TextMetrics& metrics);
 /// A place for a velocity inset of `side_mm` inside the chart that hides no ship, safety
 /// circle, course rose or furniture (call it after the ships are drawn, before the labels);
 /// nothing when every place along the border hides something.

@@ -54,6 +54,10 @@ using namespace detail;
 
 namespace {
 
+// The zoom-out steps chart_viewport may take to free the furniture's corners (4 % of the chart's
+// short side each).
+constexpr int kFurnitureZoomSteps = 6;
+
 // The smallest and largest safety radius of the targets (0 without targets).
 std::pair<double, double> radius_range_m(const SimResult& result) {
   if (result.scenario.targets.empty()) return {0.0, 0.0};
@@ -96,7 +100,7 @@ WorldBounds encounter_bounds(const SimResult& result) {
 }
 
 Viewport chart_viewport(const SimResult& result, const RectMm& area, const ChartStyle& style,
-                        const std::optional<WorldBounds>& fit_bounds) {
+                        const std::optional<WorldBounds>& fit_bounds, const TextMetrics& metrics) {
   const auto& v = result.scenario.view;
   if (v && !fit_bounds) return Viewport::centred(area, v->center_x_m, v->center_y_m, v->width_m);
   // Room for the course rose (and its ψ labels) around a ship at the edge of the box; the rose
@@ -105,8 +109,23 @@ Viewport chart_viewport(const SimResult& result, const RectMm& area, const Chart
   auto rose_room_mm = [&](const ChartStyle& st) {
     return std::max(style.margin_mm, st.rose_radius_mm + st.rose_band_mm + style.text_mm);
   };
-  const Viewport first = Viewport::fit(box, area, rose_room_mm(style));
-  return Viewport::fit(box, area, rose_room_mm(capped_to_scale(style, result, first)));
+  auto fitted = [&](double extra_mm) {
+    const Viewport first = Viewport::fit(box, area, rose_room_mm(style) + extra_mm);
+    return Viewport::fit(box, area, rose_room_mm(capped_to_scale(style, result, first)) + extra_mm);
+  };
+  Viewport view = fitted(0.0);
+  if (fit_bounds || result.keyframes.empty()) return view;
+  // The key frames' furniture needs a corner free of ships and roses each: when three corners
+  // are not free, zoom out a step at a time (the ships draw in, the corners clear).
+  const double step_mm = 0.04 * std::min(area.width_mm, area.height_mm);
+  for (int k = 1; k <= kFurnitureZoomSteps; ++k) {
+    if (furniture_corners(result, result.keyframes, view, capped_to_scale(style, result, view),
+                          metrics)
+            .symbols_hidden == 0)
+      break;
+    view = fitted(k * step_mm);
+  }
+  return view;
 }
 
 ChartStyle capped_to_scale(const ChartStyle& style, const SimResult& result, const Viewport& view) {
@@ -136,7 +155,7 @@ bool draw_panel(DisplayList& out, const RectMm& area, std::optional<RectMm> inse
   VOCHART_CHECK(frame.instant < result.instants.size(),
                 "key frame instant " + std::to_string(frame.instant) + " outside the run");
   const std::size_t mark = out.items.size();
-  const Viewport view = chart_viewport(result, area, style, fit_bounds);
+  const Viewport view = chart_viewport(result, area, style, fit_bounds, metrics);
   const ChartStyle chart_style = capped_to_scale(style, result, view);
   LabelPlacer labels(area.inflated(-0.5 * style.gap_mm), metrics);
   const FrameContext c{result,      frame,  result.instants[frame.instant],
@@ -231,7 +250,7 @@ PageLayout page_layout(const SimResult& result, const KeyFrame* frame, const Cha
 Viewport keyframe_viewport(const SimResult& result, const KeyFrameOptions& options) {
   const TextMetrics& metrics = options.metrics ? *options.metrics : default_text_metrics();
   return chart_viewport(result, page_layout(result, nullptr, options.style, metrics).chart,
-                        options.style, options.fit_bounds);
+                        options.style, options.fit_bounds, metrics);
 }
 
 bool draw_keyframe_panel(DisplayList& out, const RectMm& area, const SimResult& result,
@@ -272,7 +291,7 @@ DisplayList build_keyframe(const SimResult& result, const KeyFrame& frame,
   draw_panel(out, chart, inset, false, result, frame, style, true, metrics, "", options.fit_bounds);
   const RectMm data{inset.x_mm, inset.bottom_mm() + edge, inset.width_mm, page.data_h};
   {
-    const Viewport view = chart_viewport(result, chart, style, options.fit_bounds);
+    const Viewport view = chart_viewport(result, chart, style, options.fit_bounds, metrics);
     LabelPlacer unused(data, metrics);
     const FrameContext c{result, frame, result.instants[frame.instant], style, view, metrics, out,
                          unused, ""};

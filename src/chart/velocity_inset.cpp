@@ -127,29 +127,43 @@ void draw_velocity_inset(const FrameContext& c, const RectMm& box) {
         Symbol{SymbolKind::PastPosition, origin, 0.0, st.past_dot_mm, stroke(st.own, st.thin_mm),
                fill(st.own)});
 
-  // Labels last, clear of the arrows and the circle.
+  // Labels last, clear of the arrows and the circle; they may cross the thin cone edges and
+  // axes (as on the chart) rather than be left out where the cones fill a small inset.
   for (const Item& item : c.out.items) {
     if (!item.role.starts_with(c.prefix + "inset:")) continue;
     if (const auto* path = std::get_if<Path>(&item.shape); path && path->stroke) {
+      const std::string base = item.role.substr(c.prefix.size());
+      const bool soft = base.starts_with("inset:vo-edge:") || base == "inset:axis";
       for (std::size_t k = 0; k + 1 < path->points.size(); ++k)
-        labels.block_segment(path->points[k], path->points[k + 1], path->stroke->width_mm + 0.5);
+        labels.block_segment(path->points[k], path->points[k + 1], path->stroke->width_mm + 0.5,
+                             soft);
     }
   }
+  // The own-speed circle: labels keep off it, leaders may cross it (to a dot inside it).
   for (const PointMm& q : arc_points(origin, r_mm, 0.0, 360.0, 6.0))
-    labels.block({q.x_mm - band, q.y_mm - band, 2 * band, 2 * band});
-  std::vector<PointMm> labelled;  // targets with the same velocity share one label "TS2, TS3"
+    labels.block_mark({q.x_mm - band, q.y_mm - band, 2 * band, 2 * band});
+  // Targets whose dots lie closer than a line of text share one label "TS2, TS3": two labels
+  // would have no room between them.
+  const double share_mm = st.text_mm;
+  // Each label nearer its own dot than any other (or joined to it by a leader).
+  for (std::size_t i = 0; i < c.now.targets.size(); ++i) {
+    const PointMm apex = to_page(c.now.targets[i].velocity_mps);
+    if (plot.contains(apex) && !c.result.scenario.targets[i].is_static) labels.add_anchor(apex);
+  }
+  std::vector<PointMm> labelled;
   for (std::size_t i = 0; i < c.now.targets.size(); ++i) {
     const PointMm apex = to_page(c.now.targets[i].velocity_mps);
     if (!plot.contains(apex) || c.result.scenario.targets[i].is_static) continue;
     bool shared = false;
-    for (const PointMm& q : labelled) shared = shared || distance_mm(q, apex) < st.past_dot_mm;
+    for (const PointMm& q : labelled) shared = shared || distance_mm(q, apex) < share_mm;
     if (shared) continue;
     labelled.push_back(apex);
     std::string names = c.target_name(i);
     bool any_threat = c.threat(i);
     for (std::size_t j = i + 1; j < c.now.targets.size(); ++j) {
-      if (c.result.scenario.targets[j].is_static ||
-          distance_mm(to_page(c.now.targets[j].velocity_mps), apex) >= st.past_dot_mm)
+      const PointMm other = to_page(c.now.targets[j].velocity_mps);
+      if (c.result.scenario.targets[j].is_static || !plot.contains(other) ||
+          distance_mm(other, apex) >= share_mm)
         continue;
       names += ", " + c.target_name(j);
       any_threat = any_threat || c.threat(j);

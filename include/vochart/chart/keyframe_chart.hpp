@@ -50,9 +50,12 @@ inline constexpr double kOwnShipFloor = 0.5;
 WorldBounds encounter_bounds(const SimResult& result);
 
 /// The viewport of a chart area: `fit_bounds` fitted when given, else the scenario's `view` block
-/// when it has one, else the fitted encounter; fits leave room for the course rose.
+/// when it has one, else the fitted encounter; fits leave room for the course rose, and the
+/// encounter's fit zooms out until the key frames leave a corner free for each furniture item
+/// (`metrics` measures the panel label).
 Viewport chart_viewport(const SimResult& result, const RectMm& area, const ChartStyle& style,
-                        const std::optional<WorldBounds>& fit_bounds = std::nullopt);
+                        const std::optional<WorldBounds>& fit_bounds = std::nullopt,
+                        const TextMetrics& metrics = default_text_metrics());
 
 /// The style a chart of `view` draws with: the rose and the own-ship symbol capped relative to the
 /// chart scale (kRoseRadiusPerR, kOwnShipPerR) so that they hide no target.
