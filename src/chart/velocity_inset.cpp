@@ -187,8 +187,14 @@ void draw_velocity_inset(const FrameContext& c, const RectMm& box) {
   sog.anchor = {box.x_mm + st.gap_mm, box.bottom_mm() - st.gap_mm};
   sog.align = Anchor::BottomLeft;
   const RectMm sog_box = text_box(sog, c.metrics);
+  // Only where nothing crosses it, cone edges included: the inset can do without it.
   bool free = true;
   for (const RectMm& b : labels.boxes()) free = free && !b.intersects(sog_box);
+  for (const Item& item : c.out.items) {
+    const auto* path = std::get_if<Path>(&item.shape);
+    if (free && path && path->stroke && item.role.starts_with(c.prefix + "inset:"))
+      free = clip_polyline(path->points, sog_box).empty();
+  }
   if (free) c.add(Layer::Text, "inset:speed-label", labels.fixed(sog));
 }
 
