@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "colreg_parts.hpp"
 #include "decision_parts.hpp"
+#include "return_parts.hpp"
 #include "vochart/avoidance/encounter.hpp"
 #include "vochart/avoidance/route.hpp"
 #include "vochart/core/angles.hpp"
@@ -18,12 +20,7 @@ namespace vochart {
 
 namespace {
 
-// One forbidden arc and who forbids it: a target (or the manoeuvre itself) under a rule.
-struct Constraint {
-  CourseArc arc;
-  std::size_t target = 0;
-  BindingRule rule = BindingRule::Safety;
-};
+using namespace colreg_detail;
 
 // What the policy remembers of one target between instants.
 struct TargetMemory {
@@ -33,6 +30,11 @@ struct TargetMemory {
   bool may_act = false;  // stand-on: Rule 17(a)(ii)'s point reached (latched for the encounter)
   double course_at_point_deg = 0.0;  // the set course then: 17(c) forbids port turns from it
   bool acted = false;                // acted for in the current manoeuvre
+  // Held, but past its CPA and opening for passed_hold_s: it binds the manoeuvre no longer, so
+  // the return may begin before the tracker's range test calls it passed (its cone still counts,
+  // and the return may not close it).
+  bool opening = false;
+  EncounterType met = EncounterType::None;  // the type of the last encounter with it
 };
 
 // The rule a target's constraints stand for, by its held encounter type.
@@ -68,50 +70,6 @@ std::optional<CourseArc> wrong_side_arc(double bearing_deg_, const Eigen::Vector
   return CourseArc{wrap_360(bearing_deg_ - 90.0 - half_deg), 2.0 * half_deg};
 }
 
-// Whether the closed arc holds `course` within `widen_deg` of it.
-bool arc_holds(const CourseArc& arc, double course, double widen_deg) {
-  if (arc.width_deg >= 360.0) return true;
-  const double into = wrap_360(course - arc.from_deg);
-  return into <= arc.width_deg + widen_deg || into >= 360.0 - widen_deg;
-}
-
-// The first constraint whose arc holds `course` within `widen_deg`, if any.
-const Constraint* holding(const std::vector<Constraint>& constraints, double course,
-                          double widen_deg) {
-  for (const Constraint& c : constraints) {
-    if (arc_holds(c.arc, course, widen_deg)) return &c;
-  }
-  return nullptr;
-}
-
-// Whether going the shorter way from course a to course b crosses an arc of `blocked`.
-bool separated(const CourseSet& blocked, double a, double b) {
-  const double span = wrap_180(b - a);
-  for (const CourseArc& arc : blocked.arcs()) {
-    const double mid = wrap_180(arc.from_deg + arc.width_deg / 2.0 - a);
-    if (span > 0.0 ? (mid > 0.0 && mid < span) : (mid < 0.0 && mid > span)) return true;
-  }
-  return false;
-}
-
-// The constraint whose widened edge is `course` (the edge ψd was placed beside).
-std::optional<Constraint> edge_owner(const std::vector<Constraint>& constraints, double course,
-                                     double margin_deg, ConeEdge& edge) {
-  constexpr double kOnEdgeDeg = 1e-9;
-  for (const Constraint& c : constraints) {
-    if (c.arc.width_deg >= 360.0) continue;
-    if (std::abs(wrap_180(c.arc.to_deg() + margin_deg - course)) <= kOnEdgeDeg) {
-      edge = ConeEdge{c.target, c.arc.to_deg(), 1};
-      return c;
-    }
-    if (std::abs(wrap_180(c.arc.from_deg - margin_deg - course)) <= kOnEdgeDeg) {
-      edge = ConeEdge{c.target, c.arc.from_deg, -1};
-      return c;
-    }
-  }
-  return std::nullopt;
-}
-
 class ColregPolicy final : public Policy {
  public:
   ColregPolicy(const AvoidanceSettings& settings, const PolicySetup& setup)
@@ -139,10 +97,13 @@ class ColregPolicy final : public Policy {
   bool binding_encounter(std::size_t i) const;
   // ψd while avoiding: the held course, or the nearest admissible one beyond it.
   void choose_avoiding(const OwnView& own, std::span<const TargetView> targets, Decision& d);
-  // ψd once every encounter is over but the route's course is still in a cone: the course
-  // nearest the route's that the cones leave free.
+  // ψd on the route or returning to it once no encounter binds: the route's course when the turn
+  // to it sweeps only free courses, else the free course nearest it on the heading's side.
   void choose_returning(const OwnView& own, std::span<const TargetView> targets,
                         double route_course, Decision& d);
+  // What the return may not do to a ship already met (return_parts.hpp).
+  std::vector<Constraint> return_constraints(const OwnView& own,
+                                             std::span<const TargetView> targets) const;
   void record_acting(Decision& d) const;
 
   AvoidanceSettings settings_;
@@ -160,7 +121,7 @@ class ColregPolicy final : public Policy {
 
 bool ColregPolicy::binding_encounter(std::size_t i) const {
   const EncounterType type = memory_[i].tracker.type();
-  if (type == EncounterType::None) return false;
+  if (type == EncounterType::None || memory_[i].opening) return false;
   return !is_stand_on(type) || memory_[i].may_act;
 }
 
@@ -183,7 +144,11 @@ void ColregPolicy::assess_all(double t_s, const OwnView& own, std::span<const Ta
       m.own_course_at_fix_deg = own.course_deg;  // the heading: the review measures from it
       m.may_act = false;
       m.acted = false;  // a new encounter: a new alteration for it
+      m.met = u.type;
     }
+    const std::optional<double> past_cpa = m.tracker.past_cpa_since_s();
+    m.opening =
+        u.type != EncounterType::None && past_cpa && t_s - *past_cpa >= colreg_.passed_hold_s;
     const EncounterType type = u.type;
     // Rule 17(a)(ii), as the review states it: the give-way ship has not altered course and is
     // close in time or range.
@@ -202,10 +167,11 @@ void ColregPolicy::assess_all(double t_s, const OwnView& own, std::span<const Ta
 
     TargetAssessment a =
         decision_detail::assess(tv, own, own_velocity, tv.radius_m * scale, options);
-    if (tv.is_static || type == EncounterType::None) {
-      // A hazard, or a ship in no encounter: safety only, within the range at which a risk of
-      // collision is judged (not the paper's action range: the rules may leave few courses
-      // free, so hazards are seen as early as ships).
+    const bool safety_only = tv.is_static || type == EncounterType::None || m.opening;
+    if (safety_only) {
+      // A hazard, a ship in no encounter or one past and opening: safety only, within the range
+      // at which a risk of collision is judged (not the paper's action range: the rules may
+      // leave few courses free, so hazards are seen as early as ships).
       a.considered = a.range_m <= colreg_.risk_range_m;
       if (!a.considered) a.ignored = Ignored::BeyondActionRange;
     } else {
@@ -213,8 +179,12 @@ void ColregPolicy::assess_all(double t_s, const OwnView& own, std::span<const Ta
       if (!a.considered) a.ignored = Ignored::StandOn;
     }
     if (a.considered) {
-      const BindingRule rule = tv.is_static ? BindingRule::Safety : rule_of(type);
+      const BindingRule rule = safety_only ? BindingRule::Safety : rule_of(type);
       for (const CourseArc& arc : a.colliding.arcs()) constraints_.push_back({arc, i, rule});
+      if (safety_only) {
+        d.targets.push_back(std::move(a));
+        continue;
+      }
       const bool closing = a.cpa.defined && a.cpa.tcpa_s > 0.0 && !a.inside_radius;
       const bool give_way = type == EncounterType::HeadOn || type == EncounterType::CrossingGiveWay;
       if (closing && give_way) {
@@ -323,40 +293,47 @@ void ColregPolicy::choose_avoiding(const OwnView& own, std::span<const TargetVie
   d.rule = BindingRule::Safety;
 }
 
+std::vector<Constraint> ColregPolicy::return_constraints(
+    const OwnView& own, std::span<const TargetView> targets) const {
+  std::vector<Constraint> out;
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    const TargetMemory& m = memory_[i];
+    // A ship never met is left to the tracker (its encounter begins when its risk does); one
+    // held and not yet opening is avoided or stood on by its own rules.
+    const bool held = m.tracker.type() != EncounterType::None;
+    if (targets[i].is_static || (held && !m.opening)) continue;
+    if (!held && m.met == EncounterType::None) continue;
+    // A ship it was overtaking: no new risk of collision at all (the return would otherwise
+    // zigzag behind it, one encounter after another). Any other: none that would call for
+    // action at once (Rule 17(a)(ii)'s time or range), so that a ship running beside does not
+    // hold it off its route for good.
+    const bool overtaken = m.met == EncounterType::OvertakingGiveWay;
+    const CourseSet courses = return_detail::no_return_courses(
+        targets[i], own, colreg_, held,
+        overtaken ? colreg_.risk_range_m : colreg_.stand_on_action_range_m,
+        overtaken ? colreg_.risk_tcpa_s : colreg_.stand_on_action_tcpa_s);
+    for (const CourseArc& arc : courses.arcs()) out.push_back({arc, i, BindingRule::Safety});
+  }
+  return out;
+}
+
 void ColregPolicy::choose_returning(const OwnView& own, std::span<const TargetView> targets,
                                     double route_course, Decision& d) {
-  const double margin = settings_.margin_deg;
-  std::vector<CourseArc> arcs;
-  arcs.reserve(constraints_.size());
-  for (const Constraint& c : constraints_) arcs.push_back(c.arc);
-  d.forbidden = CourseSet::from_arcs(std::move(arcs));
-  const CourseSet blocked = d.forbidden.expanded(margin);
-  d.admissible = blocked.complement();
-  const std::optional<double> nearest = nearest_outside(blocked, route_course);
-  if (!nearest) {
+  causes_.clear();  // on the route or steering back to it: acting for no target
+  const std::optional<return_detail::ReturnCourse> r = return_detail::return_course(
+      constraints_, return_constraints(own, targets), wrap_360(own.course_deg), route_course,
+      set_course_deg_, settings_.margin_deg, settings_.hysteresis_deg);
+  if (!r) {
     choose_avoiding(own, targets, d);
     return;
   }
   d.reference_course_deg = route_course;
-  d.reason = DecisionReason::ConeEdge;
   d.rule = BindingRule::Safety;
-  // Hysteresis of side: with the route's course behind a cone, its nearest edge may jump from
-  // one side of the cone to the other; keep the course held while it is free and the jump would
-  // cross a cone.
-  const double held = set_course_deg_;
-  if (!blocked.contains(held) && separated(blocked, held, *nearest)) {
-    d.demanded_course_deg = held;
-    causes_.clear();
-    return;
-  }
-  d.demanded_course_deg = *nearest;
-  ConeEdge edge;
-  if (edge_owner(constraints_, *nearest, margin, edge)) {
-    d.edge = edge;
-    const double pushed = wrap_360(*nearest + edge.side * settings_.hysteresis_deg);
-    if (!blocked.contains(pushed)) d.demanded_course_deg = pushed;
-  }
-  causes_.clear();  // steering back to the route, kept clear of a cone: acting for no target
+  d.demanded_course_deg = r->course_deg;
+  d.forbidden = r->forbidden;
+  d.admissible = r->admissible;
+  d.edge = r->edge;
+  d.reason = r->course_deg == route_course ? DecisionReason::Route : DecisionReason::ConeEdge;
 }
 
 void ColregPolicy::record_acting(Decision& d) const {
@@ -397,26 +374,17 @@ Decision ColregPolicy::decide(double t_s, const OwnView& own, std::span<const Ta
   }
   bool returning = false;
   if (avoiding_ && !encounter_active) {
-    // Every encounter is over: the manoeuvre ends. Take the route up again when its course is
-    // clear by the hysteresis, else steer the course nearest it that a cone leaves free.
+    // Every encounter is over or past and opening: the manoeuvre ends. Take the route up again
+    // when its course is clear by the hysteresis, else steer towards it as far as is free.
     base_course_deg_.reset();
     for (TargetMemory& m : memory_) m.acted = false;
     returning = holding(constraints_, route_course, margin + settings_.hysteresis_deg) != nullptr;
     avoiding_ = returning;
   }
-  if (returning) {
-    choose_returning(own, targets, route_course, d);
-  } else if (avoiding_) {
+  if (avoiding_ && !returning) {
     choose_avoiding(own, targets, d);
   } else {
-    std::vector<CourseArc> arcs;
-    for (const Constraint& c : constraints_) arcs.push_back(c.arc);
-    d.forbidden = CourseSet::from_arcs(std::move(arcs));
-    d.admissible = d.forbidden.expanded(margin).complement();
-    d.reference_course_deg = route_course;
-    d.demanded_course_deg = route_course;
-    d.reason = DecisionReason::Route;
-    causes_.clear();
+    choose_returning(own, targets, route_course, d);
   }
   set_course_deg_ = d.demanded_course_deg;
   record_acting(d);

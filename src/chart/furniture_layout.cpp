@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "frame_parts.hpp"
+#include "vochart/core/time_text.hpp"
 
 namespace vochart::chart::detail {
 
@@ -128,8 +129,9 @@ FurnitureItem panel_label_at(const RectMm& a, const ChartStyle& st, const TextMe
 }
 
 std::string panel_label_text(const KeyFrame& frame, double t_s) {
-  const std::string time = "t = " + format_time(t_s);
-  return frame.label == '\0' ? time : std::string("(") + frame.label + ") " + time;
+  // As short as a journal's panel letter and time can be: "(b) 1 min 58 s".
+  const std::string time = compact_time_text(t_s);
+  return frame.label == '\0' ? "t = " + time : std::string("(") + frame.label + ") " + time;
 }
 
 std::vector<RectMm> symbol_boxes(const SimResult& result, std::size_t instant, const Viewport& view,
