@@ -133,6 +133,8 @@ CornerChoice furniture_corners(const SimResult& result, std::span<const KeyFrame
 /// nothing when every place along the border hides something.
 std::optional<RectMm> free_inset_box(const FrameContext& c, double side_mm);
 void draw_velocity_inset(const FrameContext& c, const RectMm& box);
+/// "VELOCITY SPACE" where it fits `width_mm` in bold at `size_mm`, else "VELOCITY".
+std::string velocity_inset_title(const TextMetrics& metrics, double size_mm, double width_mm);
 void draw_data_box(const FrameContext& c, const RectMm& box);
 /// The rows the data box of an instant needs.
 int data_box_rows(const Decision& decision);

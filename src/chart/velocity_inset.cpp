@@ -32,6 +32,11 @@ void arrow(const FrameContext& c, const std::string& role, PointMm from, PointMm
 
 }  // namespace
 
+std::string velocity_inset_title(const TextMetrics& metrics, double size_mm, double width_mm) {
+  const std::string full = "VELOCITY SPACE";
+  return metrics.width_mm(full, size_mm, true) <= width_mm ? full : "VELOCITY";
+}
+
 void draw_velocity_inset(const FrameContext& c, const RectMm& box) {
   const ChartStyle& st = c.style;
   const Decision& dec = c.now.decision;
@@ -42,7 +47,9 @@ void draw_velocity_inset(const FrameContext& c, const RectMm& box) {
   c.add(Layer::Furniture, "inset", Path{frame, true, stroke(st.border, st.thin_mm), fill(st.page)});
   LabelPlacer labels(box.inflated(-st.gap_mm / 2), c.metrics);
 
-  Text title = c.text("VELOCITY SPACE", 1.0, true);
+  // The full title where it fits the inset, else the short one (docs/chart-conventions.md).
+  Text title =
+      c.text(velocity_inset_title(c.metrics, st.text_mm, box.width_mm - 2 * st.gap_mm), 1.0, true);
   title.anchor = {box.x_mm + st.gap_mm, box.y_mm + st.gap_mm};
   title.align = Anchor::TopLeft;
   c.add(Layer::Text, "inset:title", labels.fixed(title));

@@ -3,10 +3,12 @@
 // label may name several targets of the same velocity); hazards, at the origin, are named on the
 // chart only.
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <string>
 
 #include "support/chart_figures.hpp"
+#include "vochart/chart/text_metrics.hpp"
 
 using namespace vochart;
 using namespace vochart::chart;
@@ -50,4 +52,27 @@ TEST_CASE("every target velocity drawn in a velocity inset is labelled with its 
   }
   CHECK(insets > 300);
   CHECK(dots > 500);
+}
+
+TEST_CASE("the velocity inset's title fits inside the inset in every panel", "[chart][inset]") {
+  const DejaVuSansMetrics metrics;
+  int insets = 0, short_titles = 0;
+  for (const test::ChartFigure& fig : test::all_chart_figures()) {
+    for (const auto& [prefix, frame] : fig.panels) {
+      const Item* title = fig.list.find(prefix + "inset:title");
+      const Item* box = fig.list.find(prefix + "inset");
+      if (!title || !box) continue;
+      ++insets;
+      const Text& t = std::get<Text>(title->shape);
+      double right_mm = -1e9;
+      for (const PointMm& p : std::get<Path>(box->shape).points)
+        right_mm = std::max(right_mm, p.x_mm);
+      INFO(fig.name << " " << prefix << " \"" << t.text << "\"");
+      CHECK(t.anchor.x_mm + metrics.width_mm(t.text, t.size_mm, t.bold) <= right_mm);
+      if (t.text != "VELOCITY SPACE") ++short_titles;
+    }
+  }
+  CHECK(insets > 300);
+  // The short title is for small insets only (the slide and double presets keep the full one).
+  CHECK(short_titles < insets);
 }
