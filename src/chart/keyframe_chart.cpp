@@ -53,9 +53,11 @@ using namespace detail;
 
 namespace {
 
-// The zoom-out steps chart_viewport may take to free the furniture's corners (4 % of the chart's
-// short side each).
-constexpr int kFurnitureZoomSteps = 6;
+// The zoom-out steps chart_viewport may take to free the furniture's corners, each 5 % smaller a
+// scale, so at most 1.25×: beyond that the encounter shrinks into the middle of the chart, which
+// is what fitting the view to it is for.
+constexpr int kFurnitureZoomSteps = 5;
+constexpr double kFurnitureZoomStep = 0.05;
 
 // The smallest and largest safety radius of the targets (0 without targets).
 std::pair<double, double> radius_range_m(const SimResult& result) {
@@ -108,21 +110,19 @@ Viewport chart_viewport(const SimResult& result, const RectMm& area, const Chart
   auto rose_room_mm = [&](const ChartStyle& st) {
     return std::max(style.margin_mm, st.rose_radius_mm + st.rose_band_mm + style.text_mm);
   };
-  auto fitted = [&](double extra_mm) {
-    const Viewport first = Viewport::fit(box, area, rose_room_mm(style) + extra_mm);
-    return Viewport::fit(box, area, rose_room_mm(capped_to_scale(style, result, first)) + extra_mm);
-  };
-  Viewport view = fitted(0.0);
+  const Viewport first = Viewport::fit(box, area, rose_room_mm(style));
+  Viewport view = Viewport::fit(box, area, rose_room_mm(capped_to_scale(style, result, first)));
   if (fit_bounds || result.keyframes.empty()) return view;
   // The key frames' furniture needs a corner free of ships and roses each: when three corners
   // are not free, zoom out a step at a time (the ships draw in, the corners clear).
-  const double step_mm = 0.04 * std::min(area.width_mm, area.height_mm);
+  const Viewport fit = view;
+  const Eigen::Vector2d centre = fit.to_world(fit.area().centre());
   for (int k = 1; k <= kFurnitureZoomSteps; ++k) {
     if (furniture_corners(result, result.keyframes, view, capped_to_scale(style, result, view),
                           metrics)
             .symbols_hidden == 0)
       break;
-    view = fitted(k * step_mm);
+    view = Viewport(area, centre.x(), centre.y(), fit.mm_per_m() / (1.0 + k * kFurnitureZoomStep));
   }
   return view;
 }

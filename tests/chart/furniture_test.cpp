@@ -71,3 +71,37 @@ TEST_CASE("no ship, course rose or safety circle lies on the north arrow, scale 
   CHECK(moved > 0);
   CHECK(moved * 4 < panels);
 }
+
+TEST_CASE("freeing the furniture's corners does not shrink the encounter into the chart's middle",
+          "[chart][furniture]") {
+  // The ships of a composite's key frames, in panel fractions: fitted to the encounter, they span
+  // much of the chart in one direction at least; zooming out by several times (as an unbounded
+  // search for free corners once did) leaves them a small cluster in the middle.
+  double least = 1.0;
+  std::string least_name;
+  for (const test::ChartFigure& fig : test::all_chart_figures()) {
+    if (fig.panels.size() < 3) continue;  // a composite: the story's frames share one view
+    double min_x = 1.0, max_x = 0.0, min_y = 1.0, max_y = 0.0;
+    for (const auto& [prefix, frame] : fig.panels) {
+      const Item* border = fig.list.find(prefix + "chart-border");
+      REQUIRE(border);
+      const auto& corners = std::get<Path>(border->shape).points;
+      const RectMm area{corners[0].x_mm, corners[0].y_mm, corners[2].x_mm - corners[0].x_mm,
+                        corners[2].y_mm - corners[0].y_mm};
+      for (const Item& it : fig.list.items) {
+        const std::string base = base_role(it.role, prefix);
+        if (!std::holds_alternative<Symbol>(it.shape)) continue;
+        if (!base.starts_with("target:") && base != "own-ship") continue;
+        const PointMm at = std::get<Symbol>(it.shape).centre;
+        const double fx = (at.x_mm - area.x_mm) / area.width_mm;
+        const double fy = (at.y_mm - area.y_mm) / area.height_mm;
+        min_x = std::min(min_x, fx), max_x = std::max(max_x, fx);
+        min_y = std::min(min_y, fy), max_y = std::max(max_y, fy);
+      }
+    }
+    const double span = std::max(max_x - min_x, max_y - min_y);
+    if (span < least) least = span, least_name = fig.name;
+  }
+  INFO("least span " << least << " in " << least_name);
+  CHECK(least >= 0.3);
+}
