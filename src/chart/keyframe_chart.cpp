@@ -143,18 +143,17 @@ namespace {
 // The inset's side inside a chart: about a third of the panel, smaller when that hides something.
 constexpr double kInsetSides[] = {0.36, 0.31};
 
-// Draws one chart; with `free_inset` the inset goes where it hides nothing, and when there is no
-// such place nothing is drawn and the result is false. `fit_bounds` replaces the encounter's
-// framing (a replay fitted to the whole run).
-bool draw_panel(DisplayList& out, const RectMm& area, std::optional<RectMm> inset_box,
+// Draws one chart in `view` (chart_viewport of its area: the caller keeps it for what it draws
+// beside the chart); with `free_inset` the inset goes where it hides nothing, and when there is
+// no such place nothing is drawn and the result is false.
+bool draw_panel(DisplayList& out, const Viewport& view, std::optional<RectMm> inset_box,
                 bool free_inset, const SimResult& result, const KeyFrame& frame,
                 const ChartStyle& style, bool grid_labels, const TextMetrics& metrics,
-                const std::string& prefix,
-                const std::optional<WorldBounds>& fit_bounds = std::nullopt) {
+                const std::string& prefix) {
   VOCHART_CHECK(frame.instant < result.instants.size(),
                 "key frame instant " + std::to_string(frame.instant) + " outside the run");
+  const RectMm& area = view.area();
   const std::size_t mark = out.items.size();
-  const Viewport view = chart_viewport(result, area, style, fit_bounds, metrics);
   const ChartStyle chart_style = capped_to_scale(style, result, view);
   LabelPlacer labels(area.inflated(-0.5 * style.gap_mm), metrics);
   const FrameContext c{result,      frame,  result.instants[frame.instant],
@@ -267,8 +266,9 @@ bool draw_keyframe_panel(DisplayList& out, const RectMm& area, const SimResult& 
     chart.width_mm -= side + style.gap_mm;
     inset = RectMm{chart.right_mm() + style.gap_mm, area.y_mm, side, side};
   }
-  return draw_panel(out, chart, inset, content.inset && !column, result, frame, style,
-                    content.grid_labels, metrics, role_prefix);
+  return draw_panel(out, chart_viewport(result, chart, style, std::nullopt, metrics), inset,
+                    content.inset && !column, result, frame, style, content.grid_labels, metrics,
+                    role_prefix);
 }
 
 DisplayList build_keyframe(const SimResult& result, const KeyFrame& frame,
@@ -287,10 +287,11 @@ DisplayList build_keyframe(const SimResult& result, const KeyFrame& frame,
   const RectMm& chart = page.chart;
   const RectMm& inset = page.inset;
   RectMm legend = page.legend;
-  draw_panel(out, chart, inset, false, result, frame, style, true, metrics, "", options.fit_bounds);
+  // One view for the chart and the data box beside it (the fit searches the furniture's corners).
+  const Viewport view = chart_viewport(result, chart, style, options.fit_bounds, metrics);
+  draw_panel(out, view, inset, false, result, frame, style, true, metrics, "");
   const RectMm data{inset.x_mm, inset.bottom_mm() + edge, inset.width_mm, page.data_h};
   {
-    const Viewport view = chart_viewport(result, chart, style, options.fit_bounds, metrics);
     LabelPlacer unused(data, metrics);
     const FrameContext c{result, frame, result.instants[frame.instant], style, view, metrics, out,
                          unused, ""};
