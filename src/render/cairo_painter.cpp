@@ -1,6 +1,8 @@
 #include "cairo_painter.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "vochart/chart/text_metrics.hpp"
 #include "vochart/core/angles.hpp"
@@ -104,6 +106,68 @@ void select_font(cairo_t* cr, bool bold, double size_mm) {
   cairo_set_font_size(cr, size_mm);
 }
 
+namespace {
+
+// Runs of open, solid polylines in one stroke style (border ticks, plot grids) are stroked as
+// one Cairo path: a vector document then writes the style once for the run, not per segment.
+// A translucent run takes a polyline only while its box meets none already in the run, so no
+// overlap that separate strokes would darken is drawn once; dashes restart per stroke, so
+// dashed lines are stroked one by one.
+class StrokeRun {
+ public:
+  StrokeRun(cairo_t* cr, const chart::Palette& palette) : cr_(cr), palette_(palette) {}
+
+  static bool takes(const chart::Path& p) {
+    return !p.closed && !p.fill && p.stroke && p.stroke->dash_mm.empty() && p.points.size() >= 2;
+  }
+
+  void add(const chart::Path& p) {
+    const chart::StrokeStyle& style = *p.stroke;
+    chart::RectMm box = box_of(p);
+    const bool translucent = style.opacity < 1.0;
+    if (style_ && (!same(*style_, style) || (translucent && meets_run(box)))) flush();
+    cairo_move_to(cr_, p.points.front().x_mm, p.points.front().y_mm);
+    for (std::size_t k = 1; k < p.points.size(); ++k)
+      cairo_line_to(cr_, p.points[k].x_mm, p.points[k].y_mm);
+    style_ = &style;
+    if (translucent) boxes_.push_back(box);
+  }
+
+  void flush() {
+    if (!style_) return;
+    fill_and_stroke(cr_, palette_, std::nullopt, *style_);
+    style_ = nullptr;
+    boxes_.clear();
+  }
+
+ private:
+  static bool same(const chart::StrokeStyle& a, const chart::StrokeStyle& b) {
+    return a.token == b.token && a.width_mm == b.width_mm && a.opacity == b.opacity;
+  }
+  static chart::RectMm box_of(const chart::Path& p) {
+    double x0 = p.points.front().x_mm, x1 = x0, y0 = p.points.front().y_mm, y1 = y0;
+    for (const chart::PointMm& q : p.points) {
+      x0 = std::min(x0, q.x_mm);
+      x1 = std::max(x1, q.x_mm);
+      y0 = std::min(y0, q.y_mm);
+      y1 = std::max(y1, q.y_mm);
+    }
+    // Half the line and a pixel of antialiasing at 100 DPI on either side.
+    return chart::RectMm{x0, y0, x1 - x0, y1 - y0}.inflated(p.stroke->width_mm / 2 + 0.25);
+  }
+  bool meets_run(const chart::RectMm& box) const {
+    return std::any_of(boxes_.begin(), boxes_.end(),
+                       [&](const chart::RectMm& b) { return b.intersects(box); });
+  }
+
+  cairo_t* cr_;
+  const chart::Palette& palette_;
+  const chart::StrokeStyle* style_ = nullptr;
+  std::vector<chart::RectMm> boxes_;
+};
+
+}  // namespace
+
 void paint_display_list(cairo_t* cr, const chart::DisplayList& list,
                         const chart::Palette& palette) {
   set_text_options(cr);
@@ -112,7 +176,17 @@ void paint_display_list(cairo_t* cr, const chart::DisplayList& list,
   set_colour(cr, palette, list.background_token, 1.0);
   cairo_rectangle(cr, 0, 0, list.width_mm, list.height_mm);
   cairo_fill(cr);
-  for (const chart::Item& item : list.items) paint_shape(cr, item.shape, palette);
+  StrokeRun run(cr, palette);
+  for (const chart::Item& item : list.items) {
+    const auto* path = std::get_if<chart::Path>(&item.shape);
+    if (path && StrokeRun::takes(*path)) {
+      run.add(*path);
+      continue;
+    }
+    run.flush();
+    paint_shape(cr, item.shape, palette);
+  }
+  run.flush();
 }
 
 }  // namespace vochart::render::detail

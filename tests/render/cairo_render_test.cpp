@@ -275,3 +275,68 @@ TEST_CASE("print presets' PNGs are 300 DPI by default and say so in pHYs, key fr
   CHECK(chosen.first == static_cast<std::uint32_t>(render::pixels_for(85.0, 150.0)));
   CHECK(chosen.second == 5906);
 }
+
+namespace {
+
+// Count of "<path" elements after the SVG's glyph definitions.
+std::size_t svg_paths(const std::string& svg) {
+  std::size_t n = 0, from = svg.find("</defs>");
+  if (from == std::string::npos) from = 0;
+  for (std::size_t at = svg.find("<path", from); at != std::string::npos;
+       at = svg.find("<path", at + 1))
+    ++n;
+  return n;
+}
+
+// A page of short strokes in one style, `gap_mm` apart; with `breaks`, an empty text between
+// each two, which paints nothing but keeps the painter from stroking them together.
+DisplayList strokes(int count, double gap_mm, double opacity, std::vector<double> dash,
+                    bool breaks = false) {
+  DisplayList list;
+  list.width_mm = 40;
+  list.height_mm = 20;
+  list.background_token = "DEPDW";
+  for (int k = 0; k < count; ++k) {
+    const double x = 2.0 + k * gap_mm;
+    list.add(Layer::Graticule, "tick",
+             Path{{{x, 2.0}, {x + 1.0, 12.0}},
+                  false,
+                  StrokeStyle{"CHBLK", 0.32, dash, opacity},
+                  std::nullopt});
+    if (breaks) {
+      Text nothing;
+      nothing.text = "";
+      list.add(Layer::Graticule, "break", nothing);
+    }
+  }
+  return list;
+}
+
+}  // namespace
+
+TEST_CASE("strokes of one style are drawn as one path, with the pixels of separate strokes",
+          "[render][svg]") {
+  const Palette& day = palette("day");
+  SECTION("disjoint translucent strokes: one SVG path, the same raster as one stroke each") {
+    const DisplayList run = strokes(12, 3.0, 0.6, {});
+    CHECK(svg_paths(render::render_svg(run, day)) == 2);  // the background and the run
+    CHECK(svg_paths(render::render_svg(strokes(12, 3.0, 0.6, {}, true), day)) == 13);
+    const Raster joined = render::rasterize(run, day, 300);
+    const Raster apart = render::rasterize(strokes(12, 3.0, 0.6, {}, true), day, 300);
+    CHECK(joined.rgb == apart.rgb);
+  }
+  SECTION("translucent strokes that overlap are drawn one by one, so the overlap darkens") {
+    // Two strokes on the same line: drawn together, the overlap would be as light as one.
+    DisplayList list = strokes(2, 0.0, 0.5, {});
+    CHECK(svg_paths(render::render_svg(list, day)) == 3);
+    const Raster twice = render::rasterize(list, day, 300);
+    const Raster once = render::rasterize(strokes(1, 0.0, 0.5, {}), day, 300);
+    const Pixel p = to_pixel(list, twice, {2.5, 7.0});
+    CHECK(distance(colour_at(twice, p), day.colour("CHBLK")) <
+          distance(colour_at(once, p), day.colour("CHBLK")));
+  }
+  SECTION("opaque strokes join even when they cross; dashed ones never join") {
+    CHECK(svg_paths(render::render_svg(strokes(5, 0.2, 1.0, {}), day)) == 2);
+    CHECK(svg_paths(render::render_svg(strokes(5, 3.0, 1.0, {0.6, 0.6}), day)) == 6);
+  }
+}
