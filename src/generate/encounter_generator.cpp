@@ -33,8 +33,14 @@ class Draw {
 };
 
 // Generated numbers are rounded to what a scenario file would state (0.1 m, 0.01°, 1 mm/s), so
-// the files read well; the DCPA and TCPA stay within a metre and a second of the draw.
-double to_step(double x, double step) { return std::round(x / step) * step; }
+// the files read well; the DCPA and TCPA stay within a metre and a second of the draw. The
+// whole number of steps is divided by the steps per unit, not multiplied by the step: 0.1 has
+// no exact double, and -39817 * 0.1 is -3981.7000000000003 where -39817 / 10.0 is -3981.7.
+double to_step(double x, double step) {
+  if (step >= 1.0) return std::round(x / step) * step;
+  const double per_unit = std::round(1.0 / step);
+  return std::round(x * per_unit) / per_unit;
+}
 
 std::string three_digits(std::size_t n) {
   std::string s = std::to_string(n);
@@ -153,7 +159,7 @@ Placed place_ship(EncounterType type, const GeneratorSpec& spec, const Scenario&
     TargetSpec t;
     t.name = "TS" + std::to_string(number);
     t.position_m = {to_step(start.x(), 0.1), to_step(start.y(), 0.1)};
-    t.course_deg = wrap_360(to_step(bearing_deg(*v), 0.01));
+    t.course_deg = wrap_360(to_step(wrap_360(bearing_deg(*v)), 0.01));
     t.speed_mps = to_step(speed, 0.001);
     t.radius_m = radius;
     const double start_range = (start - s.own_ship.position_m).norm();
@@ -224,7 +230,7 @@ std::vector<GeneratedScenario> generate_encounters(const GeneratorSpec& spec) {
     s.view.reset();
     s.targets.clear();
     s.own_ship.position_m = Eigen::Vector2d::Zero();
-    s.own_ship.course_deg = wrap_360(to_step(draw.in(spec.own_course_deg), 0.01));
+    s.own_ship.course_deg = wrap_360(to_step(wrap_360(draw.in(spec.own_course_deg)), 0.01));
     s.own_ship.speed_mps = to_step(draw.in(spec.own_speed_mps), 0.001);
     std::vector<Placed> placed;
     const std::size_t ships = draw.count(spec.min_targets, spec.max_targets);

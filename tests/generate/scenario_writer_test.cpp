@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <regex>
+#include <sstream>
 
 #include "support/generated_encounters.hpp"
 #include "support/shipped_scenarios.hpp"
@@ -87,6 +89,27 @@ TEST_CASE("every generated scenario written as YAML loads back to the same scena
     require_same(g.scenario, back);
     CHECK(io::scenario_yaml(back, "a comment\nof two lines") == text);
   }
+}
+
+TEST_CASE("generated positions, courses and speeds read as the decimals they were rounded to",
+          "[generate][writer]") {
+  // Positions 0.1 m, courses 0.01°, speeds 1 mm/s: at most three decimals in the file, never a
+  // double's binary residue such as 3981.7000000000003 or 246.14000000000001.
+  const std::regex long_fraction(R"([0-9]\.[0-9]{4,})");
+  std::size_t files = 0;
+  for (const GeneratedScenario& g : test::generated_encounters()) {
+    std::string body;  // the YAML without its comments, whose text may quote other numbers
+    std::istringstream lines(io::scenario_yaml(g.scenario));
+    for (std::string line; std::getline(lines, line);) {
+      if (line.rfind('#', 0) != 0 && line.find("description:") == std::string::npos)
+        body += line + "\n";
+    }
+    INFO(body);
+    std::smatch m;
+    CHECK_FALSE(std::regex_search(body, m, long_fraction));
+    ++files;
+  }
+  CHECK(files >= 10);
 }
 
 TEST_CASE("every shipped scenario survives writing and loading unchanged", "[generate][writer]") {
