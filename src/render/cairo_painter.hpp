@@ -12,8 +12,13 @@ inline constexpr const char* kFontFamily = "DejaVu Sans";
 
 /// Unhinted metrics and outlines: layout is linear in size and the same at every resolution.
 void set_text_options(cairo_t* cr);
-void select_font(cairo_t* cr, bool bold, double size_mm);
-/// Paints the page background and every item, in order.
-void paint_display_list(cairo_t* cr, const chart::DisplayList& list, const chart::Palette& palette);
+/// The font at `size` em in the context's user units.
+void select_font(cairo_t* cr, bool bold, double size);
+/// Paints the page background and every item, in order, at `units_per_mm` user units per
+/// millimetre: 1 on a context scaled to millimetres (rasters, whose two axes may differ by a
+/// rounded pixel), points on an unscaled vector surface (an SVG then needs no transform on
+/// every stroked path).
+void paint_display_list(cairo_t* cr, const chart::DisplayList& list, const chart::Palette& palette,
+                        double units_per_mm = 1.0);
 
 }  // namespace vochart::render::detail

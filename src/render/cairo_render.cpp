@@ -39,13 +39,12 @@ void check_status(cairo_status_t status, const char* what) {
   }
 }
 
-// Draws into a vector surface scaled to millimetres and finishes it.
+// Draws into a vector surface, in its points, and finishes it.
 void paint_vector(cairo_surface_t* surface, const chart::DisplayList& list,
                   const chart::Palette& palette) {
   check_status(cairo_surface_status(surface), "cannot create the surface");
   Context cr(cairo_create(surface));
-  cairo_scale(cr.get(), kPointsPerMm, kPointsPerMm);
-  detail::paint_display_list(cr.get(), list, palette);
+  detail::paint_display_list(cr.get(), list, palette, kPointsPerMm);
   check_status(cairo_status(cr.get()), "drawing failed");
   cr.reset();
   cairo_surface_finish(surface);
