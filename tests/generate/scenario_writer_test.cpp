@@ -2,7 +2,6 @@
 
 #include <catch2/catch.hpp>
 #include <filesystem>
-#include <regex>
 #include <sstream>
 
 #include "support/generated_encounters.hpp"
@@ -91,11 +90,32 @@ TEST_CASE("every generated scenario written as YAML loads back to the same scena
   }
 }
 
+namespace {
+
+// The first number in `text` with more than three digits after its decimal point, or empty.
+std::string long_fraction(const std::string& text) {
+  auto digit = [&](std::size_t i) { return i < text.size() && text[i] >= '0' && text[i] <= '9'; };
+  for (std::size_t i = 1; i + 1 < text.size(); ++i) {
+    if (text[i] != '.' || !digit(i - 1)) continue;
+    std::size_t end = i + 1;
+    while (digit(end)) ++end;
+    if (end - i - 1 > 3) {
+      std::size_t begin = i - 1;
+      while (begin > 0 && digit(begin - 1)) --begin;
+      return text.substr(begin, end - begin);
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
 TEST_CASE("generated positions, courses and speeds read as the decimals they were rounded to",
           "[generate][writer]") {
   // Positions 0.1 m, courses 0.01°, speeds 1 mm/s: at most three decimals in the file, never a
   // double's binary residue such as 3981.7000000000003 or 246.14000000000001.
-  const std::regex long_fraction(R"([0-9]\.[0-9]{4,})");
+  CHECK(long_fraction("x_m: -3981.7000000000003\n") == "3981.7000000000003");
+  CHECK(long_fraction("speed_mps: 5.244\nradius_m: 500\n").empty());
   std::size_t files = 0;
   for (const GeneratedScenario& g : test::generated_encounters()) {
     std::string body;  // the YAML without its comments, whose text may quote other numbers
@@ -105,8 +125,7 @@ TEST_CASE("generated positions, courses and speeds read as the decimals they wer
         body += line + "\n";
     }
     INFO(body);
-    std::smatch m;
-    CHECK_FALSE(std::regex_search(body, m, long_fraction));
+    CHECK(long_fraction(body).empty());
     ++files;
   }
   CHECK(files >= 10);
