@@ -8,15 +8,16 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-$root/build/dev}"
 [ -f "$build/compile_commands.json" ] || { echo "check-tidy: no $build/compile_commands.json (cmake --preset dev)" >&2; exit 2; }
-# run-clang-tidy is Debian's Python script (clang-tidy depends on python3 and python3-yaml);
-# call the system interpreter, so that a python3 of one's own on PATH does not shadow it.
-runner=$(command -v run-clang-tidy)
+# A file that passed before, unchanged with everything it includes, is not run again
+# (scripts/tidy_cached.py); the verdicts are kept in the machine's cache folder.
+cache="${VOCHART_TIDY_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/vochart-tidy}"
+# The system interpreter, so that a python3 of one's own on PATH does not shadow it.
 python=/usr/bin/python3
 [ -x "$python" ] || python=python3
 log="$build/clang-tidy.log"
 status=0
-"$python" "$runner" -quiet -p "$build" -j "$(nproc)" "^$root/(src|bench)/" >"$log" 2>&1 ||
-  status=$?
+"$python" "$root/scripts/tidy_cached.py" "$build" "$root" "$cache" "$(nproc)" "^$root/(src|bench)/" \
+  >"$log" 2>&1 || status=$?
 # The findings, without clang-tidy's counts of the warnings it suppressed in system headers.
 grep -v -E '^[0-9]+ warnings? generated\.$|^Suppressed [0-9]+ warnings|^Use -header-filter=|^clang-tidy-[0-9]+ ' \
   "$log" || true

@@ -2,6 +2,14 @@ find_package(Catch2 2 REQUIRED)
 find_package(ZLIB REQUIRED)  # tests only: an independent decoder of the PNGs we write
 include(Catch)
 
+# The locations of the repository, the binary and the build, compiled into one file only: every
+# other test object is then the same in any clone, so a compiler cache serves it to a new one.
+add_library(vochart_test_paths STATIC support/paths.cpp)
+target_include_directories(vochart_test_paths PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(vochart_test_paths PRIVATE VOCHART_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  VOCHART_BINARY="$<TARGET_FILE:vochart>" VOCHART_BUILD_DIR="${PROJECT_BINARY_DIR}")
+target_link_libraries(vochart_test_paths PRIVATE vochart_warnings)
+
 # One test executable per folder of tests/, linked to the libraries it exercises. The tests of
 # a layer (tests/<layer>/) may include that layer's private headers by bare name; every suite
 # sees tests/ (support/: the runs, temporary paths and decoders the suites share).
@@ -14,10 +22,8 @@ function(vochart_test_suite name)
     target_include_directories(tests_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src/${name})
     set_target_properties(tests_${name} PROPERTIES VOCHART_LAYER ${name})
   endif()
-  target_compile_definitions(tests_${name} PRIVATE
-    VOCHART_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VOCHART_BINARY="$<TARGET_FILE:vochart>")
-  target_link_libraries(tests_${name} PRIVATE ${ARG_LIBS} Catch2::Catch2WithMain vochart_warnings)
-  target_compile_definitions(tests_${name} PRIVATE VOCHART_BUILD_DIR="${PROJECT_BINARY_DIR}")
+  target_link_libraries(tests_${name} PRIVATE ${ARG_LIBS} vochart_test_paths Catch2::Catch2WithMain
+                        vochart_warnings)
   if(name STREQUAL "cli" OR name STREQUAL "browser")
     add_dependencies(tests_${name} vochart)  # these run the real binary
   endif()

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/cli_run.hpp"
+#include "support/paths.hpp"
 #include "support/png_decode.hpp"
 #include "vochart/anim/schedule.hpp"
 #include "vochart/io/scenario_loader.hpp"
@@ -72,7 +73,7 @@ TEST_CASE("a report opens offline in headless Chromium without errors or request
   CHECK(decoded == total);
   CHECK(total >= 10);  // four key frames, the composite, five plots (and the 3D view)
 
-  const fs::path artifacts = fs::path(VOCHART_BUILD_DIR) / "artifacts";
+  const fs::path artifacts = fs::path(vochart::test::build_dir()) / "artifacts";
   fs::create_directories(artifacts);
   const fs::path shot = artifacts / "report-tian2015-scenario2.png";
   fs::remove(shot);

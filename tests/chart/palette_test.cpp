@@ -10,6 +10,7 @@
 #include <set>
 
 #include "support/display_list.hpp"
+#include "support/paths.hpp"
 #include "support/runs.hpp"
 #include "vochart/chart/composite.hpp"
 #include "vochart/chart/keyframe_chart.hpp"
@@ -22,7 +23,7 @@ using namespace vochart::chart;
 namespace {
 
 nlohmann::json read_json(const std::string& relative) {
-  std::ifstream in(std::string(VOCHART_SOURCE_DIR) + "/" + relative);
+  std::ifstream in(std::string(vochart::test::source_dir()) + "/" + relative);
   REQUIRE(in.good());
   return nlohmann::json::parse(in);
 }

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/cli_run.hpp"
+#include "support/paths.hpp"
 
 using namespace vochart::test;
 namespace fs = std::filesystem;
@@ -149,9 +150,9 @@ TEST_CASE("the replay player's frames are evenly spaced and its marks seek to th
 
 TEST_CASE("animate to mp4 without ffmpeg says how to install it", "[cli][animate]") {
   const fs::path dir = fresh_dir("animate-noffmpeg");
-  const std::string cmd = "cd '" + dir.string() + "' && PATH=/nonexistent '" + VOCHART_BINARY +
-                          "' animate '" + scenario_path("tian2015-scenario1.yaml") +
-                          "' --format mp4 -o out 2>err.txt";
+  const std::string cmd =
+      "cd '" + dir.string() + "' && PATH=/nonexistent '" + vochart::test::binary() + "' animate '" +
+      scenario_path("tian2015-scenario1.yaml") + "' --format mp4 -o out 2>err.txt";
   const int status = std::system(cmd.c_str());
   CHECK(WEXITSTATUS(status) == 2);
   const std::string err = slurp(dir / "err.txt");

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "support/cli_run.hpp"
+#include "support/paths.hpp"
 
 using Catch::Matchers::Contains;
 namespace fs = std::filesystem;
@@ -116,8 +117,8 @@ TEST_CASE("a bad scenario exits 2 with one line per error and writes nothing", "
 
 TEST_CASE("validate reports each file and exits 2 on errors", "[cli][errors]") {
   const fs::path dir = fresh_dir("validate");
-  CHECK(run_vochart("validate " + std::string(VOCHART_SOURCE_DIR) + "/scenarios", dir).exit_code ==
-        0);
+  CHECK(run_vochart("validate " + std::string(vochart::test::source_dir()) + "/scenarios", dir)
+            .exit_code == 0);
   std::ofstream(dir / "empty.yaml") << "";
   const Run r = run_vochart("validate empty.yaml", dir);
   CHECK(r.exit_code == 2);

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "support/cli_run.hpp"
+#include "support/paths.hpp"
 
 using Catch::Matchers::Contains;
 namespace fs = std::filesystem;
@@ -150,7 +151,7 @@ TEST_CASE("two runs into one output folder at once both finish, one after the ot
           "[cli][lock]") {
   const fs::path dir = fresh_dir("concurrent");
   std::ofstream(dir / "a.yaml") << named("a");
-  const std::string one = "'" + std::string(VOCHART_BINARY) + "' simulate a.yaml -o out";
+  const std::string one = "'" + std::string(vochart::test::binary()) + "' simulate a.yaml -o out";
   const std::string cmd = "cd '" + dir.string() + "' && (" + one + " >o1 2>e1 & " + one +
                           " >o2 2>e2 & wait) && cat e1 e2";
   CHECK(std::system(cmd.c_str()) == 0);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "support/cli_run.hpp"
+#include "support/paths.hpp"
 #include "support/png_decode.hpp"
 
 namespace fs = std::filesystem;
@@ -20,7 +21,8 @@ constexpr const char* kUnavailable =
 // A palette's colour of a token, read from the palette files the build embeds.
 std::array<int, 3> token_colour(const std::string& palette, const std::string& token) {
   for (const char* file : {"s52-palettes.json", "print-palette.json"}) {
-    const auto json = nlohmann::json::parse(slurp(fs::path(VOCHART_SOURCE_DIR) / "data" / file));
+    const auto json =
+        nlohmann::json::parse(slurp(fs::path(vochart::test::source_dir()) / "data" / file));
     if (!json["palettes"].contains(palette)) continue;
     const std::string hex = json["palettes"][palette][token];
     return {std::stoi(hex.substr(1, 2), nullptr, 16), std::stoi(hex.substr(3, 2), nullptr, 16),

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/cli_run.hpp"
+#include "support/paths.hpp"
 #include "sweep/sweep_fixture.hpp"
 
 using namespace vochart::test;
@@ -222,7 +223,8 @@ TEST_CASE("a sweep takes a folder of generated encounters: one cell per scenario
 TEST_CASE("every shipped study loads with every scenario and value it names", "[cli][sweep]") {
   const fs::path dir = fresh_dir("sweep-cli-studies");
   std::size_t studies = 0;
-  for (const auto& e : fs::directory_iterator(fs::path(VOCHART_SOURCE_DIR) / "scenarios/studies")) {
+  for (const auto& e :
+       fs::directory_iterator(fs::path(vochart::test::source_dir()) / "scenarios/studies")) {
     if (e.path().string().find(".sweep.yaml") == std::string::npos) continue;
     ++studies;
     INFO(e.path());

@@ -2,6 +2,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "support/paths.hpp"
 #include "vochart/core/errors.hpp"
 #include "vochart/io/result_writer.hpp"
 #include "vochart/io/scenario_loader.hpp"
@@ -13,7 +14,7 @@ using Catch::Matchers::Contains;
 namespace {
 
 Scenario paper_scenario_1() {
-  return io::load_scenario_file(std::string(VOCHART_SOURCE_DIR) +
+  return io::load_scenario_file(std::string(vochart::test::source_dir()) +
                                 "/scenarios/tian2015-scenario1.yaml");
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fuzz/fuzz_one_input.hpp"
+#include "support/paths.hpp"
 
 namespace fs = std::filesystem;
 
@@ -14,7 +15,7 @@ namespace {
 
 std::vector<fs::path> files_in(const std::string& folder) {
   std::vector<fs::path> out;
-  for (const auto& e : fs::directory_iterator(fs::path(VOCHART_SOURCE_DIR) / folder)) {
+  for (const auto& e : fs::directory_iterator(fs::path(vochart::test::source_dir()) / folder)) {
     if (e.is_regular_file()) out.push_back(e.path());
   }
   std::sort(out.begin(), out.end());

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "support/paths.hpp"
 #include "support/temp_path.hpp"
 #include "vochart/core/errors.hpp"
 #include "vochart/io/scenario_loader.hpp"
@@ -17,7 +18,7 @@ using Catch::Matchers::StartsWith;
 namespace fs = std::filesystem;
 
 TEST_CASE("the trajectory CSV has one row per output interval and named columns", "[io][writer]") {
-  Scenario s = io::load_scenario_file(std::string(VOCHART_SOURCE_DIR) +
+  Scenario s = io::load_scenario_file(std::string(vochart::test::source_dir()) +
                                       "/scenarios/tian2015-scenario2.yaml");
   s.duration_s = 20.0;
   s.output_interval_s = 2.0;
@@ -37,7 +38,7 @@ TEST_CASE("the trajectory CSV has one row per output interval and named columns"
 }
 
 TEST_CASE("summary.json holds the outcome per target and the resolved parameters", "[io][writer]") {
-  const Scenario s = io::load_scenario_file(std::string(VOCHART_SOURCE_DIR) +
+  const Scenario s = io::load_scenario_file(std::string(vochart::test::source_dir()) +
                                             "/scenarios/tian2015-scenario1.yaml");
   const std::string json = io::summary_json(simulate(s), "9.9");
   for (const char* key :

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "io/loader_fixture.hpp"
+#include "support/paths.hpp"
 #include "vochart/core/errors.hpp"
 #include "vochart/core/units.hpp"
 
@@ -34,8 +35,8 @@ TEST_CASE("a valid scenario loads with defaults for everything optional", "[io][
 TEST_CASE("the paper's scenario files load", "[io][loader][paper]") {
   for (int n : {1, 2}) {
     const Scenario s =
-        io::load_scenario_file(std::string(VOCHART_SOURCE_DIR) + "/scenarios/tian2015-scenario" +
-                               std::to_string(n) + ".yaml");
+        io::load_scenario_file(std::string(vochart::test::source_dir()) +
+                               "/scenarios/tian2015-scenario" + std::to_string(n) + ".yaml");
     CHECK(s.targets.size() == (n == 1 ? 2u : 3u));
     CHECK(s.avoidance.action_range_m == 3000.0);
     CHECK_FALSE(s.source.empty());

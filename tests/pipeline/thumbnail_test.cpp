@@ -3,6 +3,7 @@
 #include <string>
 #include <variant>
 
+#include "support/paths.hpp"
 #include "support/png_decode.hpp"
 #include "support/shipped_scenarios.hpp"
 #include "vochart/chart/keyframe_chart.hpp"
@@ -72,7 +73,7 @@ TEST_CASE("a thumbnail is its key frame's chart with nothing of the sidebar",
 
 TEST_CASE("a thumbnail PNG has the width asked for and the chart's proportions",
           "[pipeline][thumbnail]") {
-  const SimResult r = simulate(io::load_scenario_file(std::string(VOCHART_SOURCE_DIR) +
+  const SimResult r = simulate(io::load_scenario_file(std::string(vochart::test::source_dir()) +
                                                       "/scenarios/tian2015-scenario2.yaml"));
   const chart::DisplayList thumb = pipeline::thumbnail_chart(r, r.keyframes.back());
   const test::DecodedPng png =

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "support/paths.hpp"
 #include "support/png_decode.hpp"
 #include "support/runs.hpp"
 #include "vochart/chart/keyframe_chart.hpp"
@@ -84,8 +85,8 @@ std::string png_of(const DisplayList& list) {
   return render::render_png(list, palette("day"), kGoldenDpi);
 }
 
-const std::filesystem::path kGolden =
-    std::filesystem::path(VOCHART_SOURCE_DIR) / "tests/golden/tian2015-scenario1-frame-b.png";
+const std::filesystem::path kGolden = std::filesystem::path(vochart::test::source_dir()) /
+                                      "tests/golden/tian2015-scenario1-frame-b.png";
 
 DisplayList frame_b() {
   const SimResult& run = test::paper_run(1);

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "support/display_list.hpp"
+#include "support/paths.hpp"
 #include "support/runs.hpp"
 #include "vochart/chart/keyframe_chart.hpp"
 #include "vochart/render/cairo_render.hpp"
@@ -54,7 +55,7 @@ TEST_CASE("scenario 1's key frames match the approved SVGs byte for byte", "[ren
     const std::string svg =
         render::render_svg(chart::build_keyframe(run, f), chart::palette("day"));
     const std::filesystem::path golden =
-        std::filesystem::path(VOCHART_SOURCE_DIR) / "tests/golden" /
+        std::filesystem::path(vochart::test::source_dir()) / "tests/golden" /
         (std::string("tian2015-scenario1-frame-") + f.label + ".svg");
     if (approve) {
       std::ofstream(golden, std::ios::binary) << svg;

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "support/paths.hpp"
 #include "support/temp_path.hpp"
 #include "vochart/io/scenario_loader.hpp"
 #include "vochart/report/batch_outputs.hpp"
@@ -17,7 +18,7 @@ using Catch::Matchers::Contains;
 namespace {
 
 SimResult paper_1() {
-  return simulate(io::load_scenario_file(std::string(VOCHART_SOURCE_DIR) +
+  return simulate(io::load_scenario_file(std::string(vochart::test::source_dir()) +
                                          "/scenarios/tian2015-scenario1.yaml"));
 }
 

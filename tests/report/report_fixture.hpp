@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "support/paths.hpp"
 #include "vochart/io/scenario_loader.hpp"
 #include "vochart/report/narrative.hpp"
 #include "vochart/report/scenario_page.hpp"
@@ -11,8 +12,8 @@
 namespace vochart::test {
 
 inline Scenario paper(int n) {
-  return io::load_scenario_file(std::string(VOCHART_SOURCE_DIR) + "/scenarios/tian2015-scenario" +
-                                std::to_string(n) + ".yaml");
+  return io::load_scenario_file(std::string(vochart::test::source_dir()) +
+                                "/scenarios/tian2015-scenario" + std::to_string(n) + ".yaml");
 }
 
 inline Scenario colliding() {

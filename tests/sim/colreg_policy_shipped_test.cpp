@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <cstdio>
 
+#include "support/paths.hpp"
 #include "support/shipped_scenarios.hpp"
 #include "vochart/core/angles.hpp"
 #include "vochart/io/scenario_loader.hpp"
@@ -16,7 +17,7 @@ namespace {
 
 std::vector<std::string> shipped_files() {
   std::vector<std::string> files;
-  const auto root = std::filesystem::path(VOCHART_SOURCE_DIR) / "scenarios";
+  const auto root = std::filesystem::path(vochart::test::source_dir()) / "scenarios";
   for (const auto& f : test::shipped_scenario_files())
     files.push_back(f.lexically_relative(root).string());
   return files;
@@ -29,7 +30,8 @@ TEST_CASE(
     "and give-way ships and waits for Rule 17's point",
     "[sim][colreg-policy][shipped]") {
   for (const std::string& file : shipped_files()) {
-    Scenario s = io::load_scenario_file(std::string(VOCHART_SOURCE_DIR) + "/scenarios/" + file);
+    Scenario s =
+        io::load_scenario_file(std::string(vochart::test::source_dir()) + "/scenarios/" + file);
     s.avoidance.policy = PolicyKind::Colreg;
     const SimResult r = simulate(s);
     INFO(file);

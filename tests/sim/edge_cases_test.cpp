@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include "support/paths.hpp"
 #include "vochart/core/angles.hpp"
 #include "vochart/io/result_writer.hpp"
 #include "vochart/io/scenario_loader.hpp"
@@ -91,7 +92,7 @@ TEST_CASE("zero own speed and a target at the own position do not crash", "[sim]
 TEST_CASE("chattering at a cone edge is debounced into a few episodes", "[sim][events]") {
   // A TCPA horizon makes the paper's policy, read literally (ψd nearest the heading), chatter
   // between acting and free (docs/model.md §4).
-  Scenario s = io::load_scenario_file(std::string(VOCHART_SOURCE_DIR) +
+  Scenario s = io::load_scenario_file(std::string(vochart::test::source_dir()) +
                                       "/scenarios/tian2015-scenario1.yaml");
   s.avoidance.action_range_m.reset();
   s.avoidance.tcpa_horizon_s = 250.0;
@@ -108,7 +109,7 @@ TEST_CASE("chattering at a cone edge is debounced into a few episodes", "[sim][e
 }
 
 TEST_CASE("two runs give byte-identical files and another seed differs", "[sim][determinism]") {
-  const Scenario s = io::load_scenario_file(std::string(VOCHART_SOURCE_DIR) +
+  const Scenario s = io::load_scenario_file(std::string(vochart::test::source_dir()) +
                                             "/scenarios/tian2015-scenario2.yaml");
   const SimResult a = simulate(s), b = simulate(s);
   CHECK(io::trajectory_csv(a) == io::trajectory_csv(b));
@@ -134,7 +135,7 @@ TEST_CASE("a free own ship holds the course it was last set to", "[sim][referenc
   // After the manoeuvres of scenario 1 the own ship sails on: with the set course as the
   // reference its heading stays put; with the heading itself as the reference (the paper read
   // literally) the autopilot sees no error and a residual rudder turns the ship for ever.
-  Scenario s = io::load_scenario_file(std::string(VOCHART_SOURCE_DIR) +
+  Scenario s = io::load_scenario_file(std::string(vochart::test::source_dir()) +
                                       "/scenarios/tian2015-scenario1.yaml");
   const SimResult held = simulate(s);
   const double at_500 = held.instants[held.instant_at(500.0)].own.course_deg;

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 
+#include "support/paths.hpp"
 #include "vochart/io/scenario_loader.hpp"
 #include "vochart/sim/simulator.hpp"
 
@@ -9,8 +10,8 @@ using namespace vochart;
 namespace {
 
 Scenario paper(int number) {
-  return io::load_scenario_file(std::string(VOCHART_SOURCE_DIR) + "/scenarios/tian2015-scenario" +
-                                std::to_string(number) + ".yaml");
+  return io::load_scenario_file(std::string(vochart::test::source_dir()) +
+                                "/scenarios/tian2015-scenario" + std::to_string(number) + ".yaml");
 }
 
 // Time of the first event of a kind for a target, or +inf.

@@ -12,6 +12,7 @@
 #include <string>
 #include <utility>
 
+#include "support/paths.hpp"
 #include "support/temp_path.hpp"
 
 namespace vochart::test {
@@ -30,8 +31,8 @@ inline std::string slurp(const std::filesystem::path& p) {
 /// Runs `vochart <args>` in `cwd`.
 inline Run run_vochart(const std::string& args, const std::filesystem::path& cwd) {
   const auto out = cwd / ".stdout", err = cwd / ".stderr";
-  const std::string cmd = "cd '" + cwd.string() + "' && '" + VOCHART_BINARY + "' " + args + " >'" +
-                          out.string() + "' 2>'" + err.string() + "' </dev/null";
+  const std::string cmd = "cd '" + cwd.string() + "' && '" + vochart::test::binary() + "' " + args +
+                          " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
   const int status = std::system(cmd.c_str());
   Run r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
   std::filesystem::remove(out);
@@ -81,7 +82,7 @@ inline long number_before(const std::string& text, const std::string& suffix) {
 }
 
 inline std::string scenario_path(const std::string& name) {
-  return std::string(VOCHART_SOURCE_DIR) + "/scenarios/" + name;
+  return std::string(vochart::test::source_dir()) + "/scenarios/" + name;
 }
 
 }  // namespace vochart::test

@@ -5,13 +5,14 @@
 
 #include <string>
 
+#include "support/paths.hpp"
 #include "vochart/io/scenario_loader.hpp"
 #include "vochart/sim/simulator.hpp"
 
 namespace vochart::test {
 
 inline std::string scenario_file(const std::string& name) {
-  return std::string(VOCHART_SOURCE_DIR) + "/scenarios/" + name;
+  return std::string(vochart::test::source_dir()) + "/scenarios/" + name;
 }
 
 /// The paper's scenario 1 or 2 (Tables II and III), as shipped.

@@ -6,13 +6,15 @@
 #include <filesystem>
 #include <vector>
 
+#include "support/paths.hpp"
 #include "vochart/io/sweep_spec.hpp"
 
 namespace vochart::test {
 
 inline std::vector<std::filesystem::path> shipped_scenario_files() {
   std::vector<std::filesystem::path> files;
-  const std::filesystem::path root = std::filesystem::path(VOCHART_SOURCE_DIR) / "scenarios";
+  const std::filesystem::path root =
+      std::filesystem::path(vochart::test::source_dir()) / "scenarios";
   for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {
     if (entry.path().extension() == ".yaml" && !io::is_sweep_spec_name(entry.path()))
       files.push_back(entry.path());
