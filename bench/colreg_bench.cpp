@@ -66,19 +66,4 @@ void BM_Scenario1ColregAnalysis(benchmark::State& state) {
 }
 BENCHMARK(BM_Scenario1ColregAnalysis)->Unit(benchmark::kMillisecond);
 
-// The tracking part alone (what a sweep that skips the review would pay).
-void BM_Scenario1EncounterTracking(benchmark::State& state) {
-  const Scenario s = io::load_scenario_file(std::string(VOCHART_SOURCE_DIR) +
-                                            "/scenarios/tian2015-scenario1.yaml");
-  const SimResult recorded = simulate(s);
-  for (auto _ : state) {
-    state.PauseTiming();
-    SimResult r = recorded;
-    state.ResumeTiming();
-    track_encounters(r);
-    benchmark::DoNotOptimize(r.colreg.targets.size());
-  }
-}
-BENCHMARK(BM_Scenario1EncounterTracking)->Unit(benchmark::kMillisecond);
-
 }  // namespace

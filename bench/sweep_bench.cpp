@@ -1,6 +1,6 @@
-// Sweep benchmarks: one run of scenario 1 (900 s) as a sweep makes it, against the same run
-// recording fewer instants; and whole sweeps of scenario 1 on one thread, rows, summary and
-// report included (docs/sweeps.md, "Speed and memory").
+// Sweep benchmarks: one run of scenario 1 (900 s) as a sweep makes it (no instant recorded),
+// against the same run recording instants; and whole sweeps of scenario 1 on one thread, rows,
+// summary and report included (docs/sweeps.md, "Speed and memory").
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -20,8 +20,23 @@ namespace fs = std::filesystem;
 const std::string kScenario1 =
     std::string(VOCHART_SOURCE_DIR) + "/scenarios/tian2015-scenario1.yaml";
 
-// Arg: the recording interval in tenths of a second (1: every control instant, a sweep's
-// default).
+// A run as a sweep makes it: the outcome facts and the COLREG review, no instant recorded.
+void BM_Scenario1SweepRun(benchmark::State& state) {
+  const Scenario s = io::load_scenario_file(kScenario1);
+  SimOptions options;
+  options.record_instants = false;
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    Scenario run = s;
+    run.seed = seed++;
+    benchmark::DoNotOptimize(simulate(run, options));
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_Scenario1SweepRun)->Unit(benchmark::kMillisecond);
+
+// The same run recording an instant every Arg tenths of a second (1: every control instant, as
+// `vochart simulate` and the reports do), with events and key frames.
 void BM_Scenario1RunRecording(benchmark::State& state) {
   const Scenario s = io::load_scenario_file(kScenario1);
   SimOptions options;

@@ -238,10 +238,10 @@ SweepSpec load_sweep_spec_text(std::string_view text, const std::string& file_la
   read_seeds(r, s);
   read_vary(r, s);
   read_check(r, s);
-  if (r.has("record_interval_s")) {
-    s.record_interval_s = r.number("record_interval_s");
-    r.require(*s.record_interval_s > 0.0, "record_interval_s", "must be positive");
-  }
+  // An earlier spec's key: runs now record no instants and their COLREG columns are exact.
+  r.require(!r.has("record_interval_s"), "record_interval_s",
+            "is no longer read: a sweep's runs record no instants, and the COLREG review is "
+            "worked out while each run is sailed; remove the key");
   const unsigned long long worst = r.whole_or("worst_listed", s.worst_listed);
   r.require(worst >= 1 && worst <= 1000, "worst_listed", "must be from 1 to 1000");
   s.worst_listed = static_cast<std::size_t>(worst);

@@ -50,8 +50,6 @@ ordered_json spec_json(const SweepSpec& s) {
   doc["check"] = {{"max_violation_rate", s.check.max_violation_rate},
                   {"statistic", s.check.wilson_upper ? "wilson_upper" : "rate"},
                   {"colreg", s.check.colreg}};
-  doc["record_interval_s"] =
-      s.record_interval_s ? ordered_json(*s.record_interval_s) : ordered_json(nullptr);
   return doc;
 }
 

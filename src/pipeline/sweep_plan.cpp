@@ -137,16 +137,6 @@ Scenario SweepPlan::scenario_of(std::size_t run) const {
   return s;
 }
 
-double SweepPlan::record_interval_s(const SweepCell& cell) const {
-  const Scenario& s = cell.scenario;
-  // Every control instant unless the spec says: the COLREG review reads the recorded instants,
-  // so only then are a row's verdicts those of the run's own report.
-  const double wanted = spec.record_interval_s.value_or(s.control_period_s);
-  // A multiple of Δc, as the simulator needs; the nearest one, at least Δc.
-  const double periods = std::max(1.0, std::round(wanted / s.control_period_s));
-  return periods * s.control_period_s;
-}
-
 std::string shell_quoted(const std::string& text) {
   const bool plain = !text.empty() && text.find_first_not_of(
                                           "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"

@@ -39,8 +39,6 @@ struct SweepPlan {
   std::uint64_t seed_of(std::size_t run) const { return spec.seeds[run % spec.seeds.size()]; }
   /// The scenario of a run: its cell's, with the run's seed.
   Scenario scenario_of(std::size_t run) const;
-  /// Seconds between recorded instants of a run of this cell (docs/sweeps.md).
-  double record_interval_s(const SweepCell& cell) const;
   /// The command that reproduces a run with every instant recorded:
   /// `vochart report FILE --seed N --set PATH=VALUE ...`, quoted for a POSIX shell.
   std::string command_of(std::size_t run) const;

@@ -71,9 +71,8 @@ SweepOutcome run_sweep(const std::string& spec_file, const SweepSettings& settin
         count, threads,
         [&](std::size_t i, std::string& row) {
           const std::size_t run = (first + i) * shard.count + shard.index;
-          const SweepCell& cell = plan.cells[plan.cell_of(run)];
           SimOptions options;
-          options.record_interval_s = plan.record_interval_s(cell);
+          options.record_instants = false;  // a row needs only the facts worked out as it sails
           row = run_row(plan, run, simulate(plan.scenario_of(run), options));
         },
         [&](std::size_t i, std::string& row) {

@@ -1,13 +1,15 @@
 #pragma once
-// The measurements the rule checks share, taken on one encounter of one target in a recorded
-// run: the first action for the target, course deviations, the closest distance, crossing the
-// target's track ahead of it. Private to sim/.
+// The measurements the rule checks read, taken on one encounter of one target while the run is
+// sailed (colreg_monitor.hpp): the first action for the target, course deviations, the closest
+// distance, crossing the target's track ahead of it, Rule 17's point of action. Private to sim/.
 
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
-#include "vochart/sim/colreg_review.hpp"
+#include "vochart/avoidance/colreg_settings.hpp"
+#include "vochart/sim/colreg_record.hpp"
 
 namespace vochart::colreg_detail {
 
@@ -17,47 +19,62 @@ std::string number_text(double x, int decimals = 0);
 /// clamp(x, 0, 1).
 double unit_score(double x);
 
+/// A value and the time it occurs.
 struct Extreme {
   double value = 0.0;
-  std::size_t k = 0;  ///< the instant where it occurs
+  double t_s = 0.0;
 };
 
-class EpisodeView {
- public:
-  EpisodeView(const SimResult& r, std::size_t i, std::size_t e);  // run r, target i, episode e
+/// The first action for the target since its previous encounter ended, up to this one's CPA:
+/// a policy may act before the risk criteria hold, and that action is the one the target sees.
+struct ActionEvidence {
+  double t_s = 0.0;
+  int turn = 0;                ///< +1 starboard, −1 port: the demanded course against the heading
+  double course_deg = 0.0;     ///< the own course then
+  EncounterGeometry geometry;  ///< then, with bearings
+  /// The largest |ψ − course_deg| from the action until apparent_window_s after it (or the
+  /// encounter's end): how readily apparent the alteration was.
+  double apparent_change_deg = 0.0;
+  /// The smallest wrap_180(ψ − course_deg) from the action to the CPA: negative is to port.
+  Extreme most_port;
+};
 
-  const SimResult& run;
-  const std::size_t target;
-  const std::size_t episode_index;
-  const EncounterEpisode& episode;
+struct EpisodeEvidence {
+  EncounterEpisode episode;
+  double begin_s = 0.0;               ///< the fix, or the first action when earlier
+  double pass_s = 0.0;                ///< the CPA passage, or the last instant held
+  double reference_course_deg = 0.0;  ///< the own course at begin_s
+  std::optional<ActionEvidence> action;
+  /// The smallest wrap_180(ψ − reference_course_deg) from begin_s to the CPA.
+  Extreme most_port;
+  /// The closest distance from begin_s to the encounter's end, from the simulator's integration
+  /// steps where it gives them, else at the instants.
+  Extreme closest;
+  double closest_relative_bearing_deg = 0.0;  ///< of the target at the instant nearest it
+  /// The own ship crossing the target's track ahead of it from begin_s until the next encounter
+  /// with the target (or the end of the run: an overtaking ship keeps clear until finally past
+  /// and clear): the least distance ahead of the target at which it crossed.
+  std::optional<Extreme> crossing_ahead;
+  /// Rule 17(a)(ii): the first instant the stand-on ship may act — the give-way ship has not
+  /// altered course and is close in time or range; nothing when it never came or the give-way
+  /// ship acted first.
+  std::optional<double> stand_on_may_act_s;
+};
+
+}  // namespace vochart::colreg_detail
+
+namespace vochart::colreg_detail {
+
+/// Who the checks are about.
+struct ReviewedTarget {
   const ColregSettings& settings;
-  const std::string& name;  ///< the target's
-  const double radius_m;
-
-  std::size_t k_pass = 0;        ///< the CPA passage, or the last instant held
-  std::size_t k_until_next = 0;  ///< the last instant before the next encounter with the target
-  std::optional<std::size_t> k_action;  ///< the first action for the target (maybe before the fix)
-  int action_turn = 0;                  ///< of that action: +1 starboard, −1 port
-  std::size_t k_begin = 0;              ///< the fix, or the first action when earlier
-  double reference_course_deg = 0.0;    ///< the own course at k_begin
-
-  double t(std::size_t k) const;
-  double own_course(std::size_t k) const;
-  EncounterGeometry geometry(std::size_t k) const;
-  /// The instant `seconds` after k, within the episode.
-  std::size_t after(std::size_t k, double seconds) const;
-
-  /// The smallest wrap_180(ψ − reference) over [from, to]: negative is to port of it.
-  Extreme most_port(std::size_t from, std::size_t to, double reference_deg) const;
-  /// The largest |wrap_180(ψ − reference)| over [from, to].
-  double largest_change(std::size_t from, std::size_t to, double reference_deg) const;
-  /// The closest distance over the encounter: the simulator's sub-step minimum when it falls
-  /// inside, else the least range at the recorded instants.
-  Extreme closest() const;
-  /// The own ship crossing the target's track ahead of it from the encounter's start until the
-  /// next encounter with the target (or the end of the run: an overtaking ship keeps clear until
-  /// finally past and clear): the least distance ahead of the target at which it crossed.
-  std::optional<Extreme> crossing_ahead() const;
+  const std::string& name;
+  double radius_m = 0.0;
 };
+
+/// Judges every rule that applies to one encounter (colreg_review.cpp); `index` is its place in
+/// TargetColreg::episodes.
+std::vector<RuleCheck> review_episode(const ReviewedTarget& target, const EpisodeEvidence& e,
+                                      std::size_t index);
 
 }  // namespace vochart::colreg_detail

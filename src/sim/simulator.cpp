@@ -4,11 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <span>
 #include <string>
 
+#include "colreg_monitor.hpp"
 #include "vochart/core/angles.hpp"
 #include "vochart/core/check.hpp"
-#include "vochart/sim/colreg_review.hpp"
 #include "vochart/sim/events.hpp"
 #include "vochart/sim/keyframes.hpp"
 
@@ -169,6 +170,7 @@ SimState::SimState(const World& world)
     o.min_distance_m = (t.position_m - sc.own_ship.position_m).norm();
     outcome.targets.push_back(o);
     outcome.inside.push_back(false);
+    outcome.last_interval.push_back({o.min_distance_m, 0.0});
     track_distance(outcome, i, o.min_distance_m, 0.0);
   }
 }
@@ -205,6 +207,7 @@ Instant step(const World& world, SimState& state) {
   }
   if (state.failure) return instant;  // a failed run does not advance
 
+  for (StepMinimum& m : outcome.last_interval) m = {INFINITY, instant.t_s};
   state.own_positions_m.resize(static_cast<std::size_t>(world.substeps_per_control));
   state.own = integrate_rk4_steps(state.own, sc.own_model.dynamics, sc.own_ship.speed_mps,
                                   instant.demanded_rudder_deg, sc.step_s, state.own_positions_m);
@@ -213,7 +216,9 @@ Instant step(const World& world, SimState& state) {
     const Eigen::Vector2d& own_position = state.own_positions_m[static_cast<std::size_t>(sub)];
     for (std::size_t i = 0; i < state.targets.size(); ++i) {
       state.targets[i].advance(sc.step_s);
-      track_distance(outcome, i, (state.targets[i].position_m() - own_position).norm(), t);
+      const double d = (state.targets[i].position_m() - own_position).norm();
+      track_distance(outcome, i, d, t);
+      if (d < outcome.last_interval[i].distance_m) outcome.last_interval[i] = {d, t};
     }
   }
   ++state.control_index;
@@ -221,6 +226,32 @@ Instant step(const World& world, SimState& state) {
     state.failure = NumericalFailure{state.t_s(world), *why};
   return instant;
 }
+
+namespace {
+
+// Where the own ship starts to act for a target: a new span of Decision::acts_for, spans merged
+// across gaps up to episode_gap_s as the ActionFor events are (events.cpp), but over every
+// control instant.
+class ActionStarts {
+ public:
+  ActionStarts(std::size_t targets, double gap_s) : last_s_(targets), gap_s_(gap_s) {}
+  std::span<const colreg_detail::ActionStart> at(const Instant& in) {
+    starts_.clear();
+    for (std::size_t i : in.decision.acting_for) {
+      if (!last_s_[i] || in.t_s - *last_s_[i] > gap_s_)
+        starts_.push_back({i, in.decision.demanded_course_deg});
+      last_s_[i] = in.t_s;
+    }
+    return starts_;
+  }
+
+ private:
+  std::vector<std::optional<double>> last_s_;
+  double gap_s_;
+  std::vector<colreg_detail::ActionStart> starts_;
+};
+
+}  // namespace
 
 SimResult simulate(const Scenario& scenario, const SimOptions& options) {
   const World world(scenario);
@@ -233,15 +264,28 @@ SimResult simulate(const Scenario& scenario, const SimOptions& options) {
                   "record_interval_s " + std::to_string(*options.record_interval_s));
     every = static_cast<int>(std::lround(*options.record_interval_s / scenario.control_period_s));
   }
-  result.instants.reserve(static_cast<std::size_t>(world.controls_total / every) + 2);
+  if (options.record_instants) {
+    result.instants.reserve(static_cast<std::size_t>(world.controls_total / every) + 2);
+  }
+  // The COLREG analysis sees every control instant, whatever is recorded.
+  colreg_detail::ColregMonitor colreg(world.scenario);
+  ActionStarts actions(scenario.targets.size(), scenario.episode_gap_s);
+  const auto keep = [&](Instant&& instant) {
+    colreg.keep_held();
+    result.instants.push_back(std::move(instant));
+  };
   for (int k = 0; k < world.controls_total && !state.failure; ++k) {
     Instant instant = step(world, state);
-    if (k % every == 0) result.instants.push_back(std::move(instant));
+    colreg.observe(instant, actions.at(instant), state.outcome.last_interval);
+    if (options.record_instants && k % every == 0) keep(std::move(instant));
   }
   // The instant at the end of the run is recorded from a copy: its integration lies past the
   // end (a failed run records the state it failed in).
   SimState last = state;
-  result.instants.push_back(step(world, last));
+  Instant end = step(world, last);
+  colreg.observe(end, actions.at(end), {});
+  result.end_time_s = end.t_s;
+  if (options.record_instants) keep(std::move(end));
 
   result.outcomes = state.outcome.targets;
   for (TargetOutcome& o : result.outcomes) {
@@ -250,9 +294,14 @@ SimResult simulate(const Scenario& scenario, const SimOptions& options) {
   }
   result.route = last.outcome.route;
   result.verdict = verdict_of(result.outcomes, last.outcome.no_admissible_s, state.failure);
-  derive_events(result);
-  derive_colreg(result);
-  derive_keyframes(result);
+  result.colreg = colreg.finish();
+  if (options.record_instants) {
+    derive_events(result);
+    result.events.insert(result.events.end(), colreg.events().begin(), colreg.events().end());
+    std::stable_sort(result.events.begin(), result.events.end(),
+                     [](const Event& a, const Event& b) { return a.t_s < b.t_s; });
+    derive_keyframes(result);
+  }
   return result;
 }
 
@@ -267,6 +316,6 @@ std::size_t SimResult::instant_at(double t_s) const {
   return t_s - instants[k - 1].t_s <= instants[k].t_s - t_s ? k - 1 : k;
 }
 
-double SimResult::end_s() const { return instants.empty() ? 0.0 : instants.back().t_s; }
+double SimResult::end_s() const { return instants.empty() ? end_time_s : instants.back().t_s; }
 
 }  // namespace vochart

@@ -64,7 +64,7 @@ std::optional<std::pair<std::size_t, int>> first_action(const SimResult& r, std:
 std::optional<std::size_t> stand_on_point(const SimResult& r, std::size_t i,
                                           const EncounterEpisode& e) {
   const ColregSettings& s = r.scenario.colreg;
-  for (std::size_t k = e.fixed_instant; k <= e.end_instant; ++k) {
+  for (std::size_t k = r.instant_at(e.fixed_s); k <= r.instant_at(e.end_s); ++k) {
     const Instant& in = r.instants[k];
     const Eigen::Vector2d p = in.targets[i].position_m - Eigen::Vector2d(in.own.x_m, in.own.y_m);
     const Eigen::Vector2d vr = velocity_vector(r.scenario.own_ship.speed_mps, in.own.course_deg) -
@@ -173,11 +173,10 @@ TEST_CASE("the colreg policy ends within 0.1 NM of its route once every target i
     for (std::size_t i = 0; i < r.colreg.targets.size(); ++i) {
       for (const EncounterEpisode& e : r.colreg.targets[i].episodes) {
         const bool acted = std::any_of(r.events.begin(), r.events.end(), [&](const Event& ev) {
-          return ev.kind == EventKind::ActionFor && ev.target == i &&
-                 ev.t_s >= r.instants[e.fixed_instant].t_s &&
-                 ev.t_s <= r.instants[e.end_instant].t_s;
+          return ev.kind == EventKind::ActionFor && ev.target == i && ev.t_s >= e.fixed_s &&
+                 ev.t_s <= e.end_s;
         });
-        if (acted) k_over = std::max(k_over, e.end_instant);
+        if (acted) k_over = std::max(k_over, r.instant_at(e.end_s));
       }
     }
     INFO("last encounter acted in held until " << r.instants[k_over].t_s << " s");

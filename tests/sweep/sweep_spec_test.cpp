@@ -133,7 +133,7 @@ TEST_CASE("every spec mistake is one located error naming the key", "[sweep][spe
        "study.sweep.yaml:2:29: key 'check.max_violation_rate': must lie from 0 to 1"},
       {"scenarios: [a.yaml]\ncheck: {statistic: mean}\n",
        "key 'check.statistic': expected `rate` or `wilson_upper`"},
-      {"scenarios: [a.yaml]\nrecord_interval_s: 0\n", "key 'record_interval_s': must be positive"},
+      {"scenarios: [a.yaml]\nrecord_interval_s: 1\n", "key 'record_interval_s': is no longer read"},
       {"scenarios: [a.yaml\n", "study.sweep.yaml:2:1: YAML syntax"},
       {"", "study.sweep.yaml: the file is empty"},
       {"scenarios: [a.yaml]\nvary:\n  safety_radius_m: [400, [1]]\n",

@@ -70,8 +70,6 @@ struct SweepSpec {
   std::optional<SweepSample> sample;
   SweepCheck check;
   bool check_given = false;
-  /// Recording interval of a run in the sweep (s); unset: what its row needs (docs/sweeps.md).
-  std::optional<double> record_interval_s;
   std::size_t worst_listed = 20;  ///< worst runs listed in the report and summary.json
 };
 

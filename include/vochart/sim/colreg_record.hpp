@@ -1,6 +1,6 @@
 #pragma once
 // What the COLREG analysis of a run records per target: its encounters (type, when fixed, when
-// passed), the held type at every control instant, and one check per rule that applied, with
+// passed), the held type at every recorded instant, and one check per rule that applied, with
 // its evidence. Plain data; sim/colreg_review.hpp fills it.
 
 #include <cstddef>
@@ -17,9 +17,8 @@ namespace vochart {
 struct EncounterEpisode {
   EncounterType type = EncounterType::None;
   double fixed_s = 0.0;
-  std::size_t fixed_instant = 0;
   std::optional<double> passed_s;  ///< the CPA passage; nothing when the run ended before it
-  std::size_t end_instant = 0;     ///< the last instant the type was held
+  double end_s = 0.0;              ///< the pass confirmed (no longer held), or the end of the run
   EncounterGeometry at_fix;        ///< the geometry that fixed the type
 };
 
@@ -46,7 +45,7 @@ struct FirstAction {
 struct TargetColreg {
   std::vector<EncounterEpisode> episodes;
   std::optional<FirstAction> first_action;
-  std::vector<EncounterType> held;  ///< the type held at each control instant
+  std::vector<EncounterType> held;  ///< the type held at each recorded instant
   std::vector<RuleCheck> checks;
 
   /// The type of the first encounter, None when risk of collision never existed.

@@ -18,6 +18,12 @@ struct ViolationSpan {
   double min_distance_m = 0.0;
 };
 
+/// The closest distance to a target over the integration steps of one control interval.
+struct StepMinimum {
+  double distance_m = 0.0;
+  double t_s = 0.0;
+};
+
 struct TargetOutcome {
   double radius_m = 0.0;        ///< R
   double min_distance_m = 0.0;  ///< over every integration step

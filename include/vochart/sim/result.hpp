@@ -96,7 +96,8 @@ struct KeyFrame {
 struct SimResult {
   Scenario scenario;
   /// Recorded control instants in time order: every one by default (t = k·Δc), else every
-  /// SimOptions::record_interval_s; the last instant of the run is always among them.
+  /// SimOptions::record_interval_s; the last instant of the run is always among them (unless
+  /// SimOptions::record_instants is false: then none is).
   std::vector<Instant> instants;
   std::vector<Event> events;  ///< sorted by time
   std::vector<ManoeuvreEpisode> manoeuvres;
@@ -110,6 +111,8 @@ struct SimResult {
   std::size_t instant_at(double t_s) const;
   /// The time the run reached: the duration, or the time of a numerical failure.
   double end_s() const;
+  /// What end_s() returns when no instant was recorded (set by simulate()).
+  double end_time_s = 0.0;
 };
 
 }  // namespace vochart

@@ -46,8 +46,9 @@ class PolicyHandle {
 struct OutcomeTracker {
   explicit OutcomeTracker(const Scenario& scenario);
   std::vector<TargetOutcome> targets;
-  std::vector<bool> inside;      ///< within R at the last step
-  RouteFollower route_follower;  ///< the leg being sailed
+  std::vector<bool> inside;                ///< within R at the last step
+  std::vector<StepMinimum> last_interval;  ///< per target, over the last control interval
+  RouteFollower route_follower;            ///< the leg being sailed
   RouteOutcome route;
   double no_admissible_s = 0.0;
 };
@@ -75,11 +76,15 @@ Instant step(const World& world, SimState& state);
 
 struct SimOptions {
   /// Record an instant every this many seconds (a multiple of Δc); unset: every control instant.
-  /// The outcome facts are exact either way; events and key frames use what is recorded.
+  /// The outcome facts and the COLREG review are exact either way (they are worked out as the
+  /// run is sailed); events and key frames use what is recorded.
   std::optional<double> record_interval_s;
+  /// False: record no instant, so no events, manoeuvres or key frames either; the outcome
+  /// facts, the verdict, the route figures and the COLREG review are still whole (a sweep's run).
+  bool record_instants = true;
 };
 
-/// A whole run, with events, outcomes, verdict and key frames.
+/// A whole run, with events, outcomes, verdict, COLREG review and key frames.
 SimResult simulate(const Scenario& scenario, const SimOptions& options = {});
 
 /// Whether `value` is a whole multiple of `unit` (to 1e-9 relative), e.g. Δc of h.
