@@ -57,8 +57,14 @@ def main():
                 contents[path] = "missing"
         return contents[path]
 
+    def object_of(entry):
+        if "output" in entry:
+            return entry["output"]
+        words = (entry.get("command") or "").split() or entry.get("arguments", [])
+        return words[words.index("-o") + 1] if "-o" in words[:-1] else ""
+
     def key_of(entry):
-        files = deps.get(entry.get("output", ""))
+        files = deps.get(object_of(entry))
         if files is None:
             return None
         h = hashlib.sha256()

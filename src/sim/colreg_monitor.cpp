@@ -164,7 +164,7 @@ void ColregMonitor::end_episode(std::size_t i, double t_s, std::optional<double>
     events_.push_back({*passed_s, EventKind::EncounterPassed, i, range, e.episode.type});
   }
   m.record.episodes.push_back(e.episode);
-  m.ended.push_back(std::move(e));
+  m.ended.push_back(e);
   m.after = r.crossing;
   m.running.reset();
   m.action.reset();
