@@ -23,6 +23,9 @@ HEADER = """# Imazu problem, case {case:02d} of 22: the standard set of ship enc
 # t = 30 min (DCPA 0, TCPA 1800 s).
 # Common settings for all 22 cases, not tuned per case: the paper's own ship (preset tian2015),
 # R = 500 m, margin 1 deg, action range 3 km -- the settings of the paper's scenarios.
+# 75 min: unmanoeuvred, the own ship would reach its goal (+6, 0) NM at 60 min; one that gave way
+# sails farther and needs the time to regain its route (the slowest, an overtaking at 1.85 m/s
+# closing speed, is back within 0.1 NM of it at 67 min).
 """
 
 
@@ -46,7 +49,7 @@ def main(path):
         desc = (f"Imazu encounter {case} with {n} target ship{'s' if n > 1 else ''}, all bound for the "
                 "common collision point at 30 min. " + note).strip()
         text += f'description: "{desc}"\n'
-        text += "seed: 1\nduration_s: 3600\nsafety_radius_m: 500\n"
+        text += "seed: 1\nduration_s: 4500\nsafety_radius_m: 500\n"
         text += "avoidance:\n  policy: nearest-current\n  margin_deg: 1.0\n  action_range_m: 3000\n"
         text += ("own_ship:\n  name: OS\n  x_nm: -6.0\n  y_nm: 0.0\n  course_deg: 0.0\n"
                  "  speed_kn: 12.0\n  model: tian2015\n")

@@ -5,12 +5,15 @@
 # t = 30 min (DCPA 0, TCPA 1800 s).
 # Common settings for all 22 cases, not tuned per case: the paper's own ship (preset tian2015),
 # R = 500 m, margin 1 deg, action range 3 km -- the settings of the paper's scenarios.
+# 75 min: unmanoeuvred, the own ship would reach its goal (+6, 0) NM at 60 min; one that gave way
+# sails farther and needs the time to regain its route (the slowest, an overtaking at 1.85 m/s
+# closing speed, is back within 0.1 NM of it at 67 min).
 name: imazu-01
 title: "Imazu case 1: 1 target"
 source: "Imazu problem set; Sawada, Sato & Majima (2021), J. Mar. Sci. Technol. 26:509-524, Table 4"
 description: "Imazu encounter 1 with 1 target ship, all bound for the common collision point at 30 min."
 seed: 1
-duration_s: 3600
+duration_s: 4500
 safety_radius_m: 500
 avoidance:
   policy: nearest-current

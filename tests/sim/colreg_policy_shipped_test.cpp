@@ -1,13 +1,14 @@
 // The COLREG-aware policy on the shipped scenarios (the 22 Imazu cases and both paper
-// scenarios, each with its own settings and duration): the properties every one of them meets.
-// Route keeping is not among them: some runs end before the own ship can regain its route
-// (docs/colreg.md gives the counts).
+// scenarios, each with its own settings and duration): the properties every one of them meets,
+// route keeping included.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstdio>
 
 #include "support/paths.hpp"
 #include "support/shipped_scenarios.hpp"
 #include "vochart/core/angles.hpp"
+#include "vochart/core/units.hpp"
 #include "vochart/io/scenario_loader.hpp"
 #include "vochart/sim/simulator.hpp"
 
@@ -27,7 +28,7 @@ std::vector<std::string> shipped_files() {
 
 TEST_CASE(
     "on every shipped scenario the colreg policy keeps 1.1 R, alters to starboard for head-on "
-    "and give-way ships and waits for Rule 17's point",
+    "and give-way ships, waits for Rule 17's point and ends on its route",
     "[sim][colreg-policy][shipped]") {
   for (const std::string& file : shipped_files()) {
     Scenario s =
@@ -36,6 +37,8 @@ TEST_CASE(
     const SimResult r = simulate(s);
     INFO(file);
     CHECK(r.verdict.pass());
+    CHECK(r.route.max_cross_track_m > 100.0);  // it did leave its route
+    CHECK(std::abs(r.route.final_cross_track_m) <= 0.1 * kMetresPerNauticalMile);
     for (std::size_t i = 0; i < r.outcomes.size(); ++i) {
       INFO(s.targets[i].name);
       CHECK(r.outcomes[i].min_distance_m >= 1.1 * r.outcomes[i].radius_m);
