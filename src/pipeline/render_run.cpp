@@ -21,8 +21,10 @@ RenderOutcome render_scenario(const ScenarioInput& input, const RenderSettings& 
     throw InputError(fmt::format("{}: --frames {} s lies after the end of the run ({} s)",
                                  input.origin, times->back(), input.scenario.duration_s));
   }
-  const SimResult result = simulate(input.scenario);
-  const std::vector<KeyFrame> frames = times ? keyframes_at(result, *times) : result.keyframes;
+  SimResult result = simulate(input.scenario);
+  // Times asked for replace the run's key frames everywhere, so the chart is framed on them.
+  if (times) result.keyframes = keyframes_at(result, *times);
+  const std::vector<KeyFrame>& frames = result.keyframes;
   const auto folder = io::output_folder(settings.output_dir, input.folder);
   std::vector<const FigureFormat*> formats = settings.formats;
   if (formats.empty()) {
