@@ -34,6 +34,11 @@ struct TargetMemory {
   // the return may begin before the tracker's range test calls it passed (its cone still counts,
   // and the return may not close it).
   bool opening = false;
+  // Overtaking, held, and the route's course is clear of it: on that course no new risk of
+  // collision with it would begin (a ship of nearly the own speed abeam keeps its CPA ahead for
+  // as long as the run lasts). It no longer holds the own ship off its route; the return keeps
+  // clear of it as of a ship overtaken and passed.
+  bool kept_clear = false;
   EncounterType met = EncounterType::None;  // the type of the last encounter with it
 };
 
@@ -95,6 +100,9 @@ class ColregPolicy final : public Policy {
   // Whether target i is an encounter the own ship must act in now (a give-way or head-on ship,
   // or a stand-on one past the point of action).
   bool binding_encounter(std::size_t i) const;
+  // The ship is not between the own ship and its route (its leg), or lies beyond the route by
+  // the risk DCPA: the own ship on its route keeps clear of it.
+  bool clear_of_route(const TargetView& target) const;
   // ψd while avoiding: the held course, or the nearest admissible one beyond it.
   void choose_avoiding(const OwnView& own, std::span<const TargetView> targets, Decision& d);
   // ψd on the route or returning to it once no encounter binds: the route's course when the turn
@@ -118,6 +126,19 @@ class ColregPolicy final : public Policy {
   std::vector<std::size_t> causes_;      // the targets that blocked the course held before
   std::vector<Constraint> constraints_;  // scratch, refilled every instant
 };
+
+bool ColregPolicy::clear_of_route(const TargetView& target) const {
+  const double clear_m =
+      return_detail::kBeyondRisk * std::max(colreg_.risk_dcpa_m, target.radius_m);
+  const Route& route = follower_.route();
+  const double c = deg_to_rad(route.leg_course_deg(follower_.leg()));
+  const double target_xte = (target.position_m - route.leg_start(follower_.leg()))
+                                .dot(Eigen::Vector2d(-std::sin(c), std::cos(c)));
+  const double own_xte = follower_.cross_track_m();
+  const double side = own_xte < 0.0 ? -1.0 : 1.0;  // of the route the own ship is on
+  // Farther from the route than the own ship, or beyond it by the clearance.
+  return side * (own_xte - target_xte) <= 0.0 || -side * target_xte >= clear_m;
+}
 
 bool ColregPolicy::binding_encounter(std::size_t i) const {
   const EncounterType type = memory_[i].tracker.type();
@@ -301,7 +322,7 @@ std::vector<Constraint> ColregPolicy::return_constraints(
     // A ship never met is left to the tracker (its encounter begins when its risk does); one
     // held and not yet opening is avoided or stood on by its own rules.
     const bool held = m.tracker.type() != EncounterType::None;
-    if (targets[i].is_static || (held && !m.opening)) continue;
+    if (targets[i].is_static || (held && !m.opening && !m.kept_clear)) continue;
     if (!held && m.met == EncounterType::None) continue;
     // A ship it was overtaking: no new risk of collision at all (the return would otherwise
     // zigzag behind it, one encounter after another). Any other: none that would call for
@@ -309,7 +330,7 @@ std::vector<Constraint> ColregPolicy::return_constraints(
     // hold it off its route for good.
     const bool overtaken = m.met == EncounterType::OvertakingGiveWay;
     const CourseSet courses = return_detail::no_return_courses(
-        targets[i], own, colreg_, held,
+        targets[i], own, colreg_, held && m.opening,
         overtaken ? colreg_.risk_range_m : colreg_.stand_on_action_range_m,
         overtaken ? colreg_.risk_tcpa_s : colreg_.stand_on_action_tcpa_s);
     for (const CourseArc& arc : courses.arcs()) out.push_back({arc, i, BindingRule::Safety});
@@ -358,7 +379,15 @@ Decision ColregPolicy::decide(double t_s, const OwnView& own, std::span<const Ta
   assess_all(t_s, own, targets, d);
 
   bool encounter_active = false;
-  for (std::size_t i = 0; i < targets.size(); ++i) encounter_active |= binding_encounter(i);
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    TargetMemory& m = memory_[i];
+    m.kept_clear = m.tracker.type() == EncounterType::OvertakingGiveWay && !m.opening &&
+                   clear_of_route(targets[i]) &&
+                   !return_detail::no_return_courses(targets[i], own, colreg_, false,
+                                                     colreg_.risk_range_m, colreg_.risk_tcpa_s)
+                        .contains(route_course);
+    encounter_active |= binding_encounter(i) && !m.kept_clear;
+  }
   const double margin = settings_.margin_deg;
   if (!avoiding_) {
     if (const Constraint* c = holding(constraints_, route_course, margin)) {

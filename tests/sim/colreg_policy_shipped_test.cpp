@@ -56,3 +56,37 @@ TEST_CASE(
     }
   }
 }
+
+TEST_CASE(
+    "an overtaking of a ship of nearly the own speed, abeam beyond the route, does not hold the "
+    "own ship off its route",
+    "[sim][colreg-policy][route]") {
+  // Imazu case 20 with these seeds: the own ship overtakes TS2 at nearly its speed, 1.8 NM
+  // abeam to port with its CPA an hour ahead, so the encounter stays held to the end of the run.
+  Scenario base = io::load_scenario_file(std::string(vochart::test::source_dir()) +
+                                         "/scenarios/imazu/imazu-20.yaml");
+  base.avoidance.policy = PolicyKind::Colreg;
+  for (const std::uint64_t seed : {3, 4, 5, 7, 9, 10}) {
+    Scenario s = base;
+    s.seed = seed;
+    const SimResult r = simulate(s);
+    INFO("seed " << seed);
+    // The own ship closed its route while the overtaking was still held: from the farthest it
+    // was off then, it came at least 500 m nearer before the encounter ended.
+    double farthest_m = 0.0, regained_m = 0.0;
+    for (std::size_t k = 0; k < r.instants.size(); ++k) {
+      bool overtaking = false;
+      for (const TargetColreg& tc : r.colreg.targets)
+        overtaking |= tc.held[k] == EncounterType::OvertakingGiveWay;
+      if (!overtaking) continue;
+      const double off = std::abs(r.instants[k].cross_track_m);
+      farthest_m = std::max(farthest_m, off);
+      regained_m = std::max(regained_m, farthest_m - off);
+    }
+    CHECK(regained_m > 500.0);
+    CHECK(std::abs(r.route.final_cross_track_m) <= 0.1 * kMetresPerNauticalMile);
+    for (std::size_t i = 0; i < r.outcomes.size(); ++i)
+      CHECK(r.outcomes[i].min_distance_m >= 1.1 * r.outcomes[i].radius_m);
+    CHECK(r.colreg.failures() == 0);
+  }
+}
