@@ -1,6 +1,6 @@
 #pragma once
 // The named thresholds of COLREG encounter classification and of the compliance review. One
-// struct, read from a scenario's `colreg:` block, so that the post-run review and a policy that
+// struct, read from a scenario's `colreg:` block, so that the compliance review and a policy that
 // acts on the rules use the same numbers. docs/colreg.md gives the source of every default.
 
 #include <array>

@@ -2,8 +2,8 @@
 // COLREG encounter classification of one target from the own ship's view (docs/colreg.md):
 // head-on, crossing (give way / stand on), overtaking (own ship overtaking / being overtaken).
 // The type is fixed when a risk of collision first exists and held until the target is passed,
-// so an EncounterTracker is fed one control instant at a time: by a policy while it sails, or
-// by the post-run review over the recorded instants.
+// so an EncounterTracker is fed one control instant at a time, while the run is sailed: by a
+// policy, and by the compliance review (sim/colreg_monitor).
 
 #include <Eigen/Core>
 #include <optional>
