@@ -5,6 +5,7 @@
 #include "colreg_section.hpp"
 #include "figure_data.hpp"
 #include "mustache.hpp"
+#include "vochart/avoidance/policy.hpp"
 #include "vochart/core/units.hpp"
 #include "vochart/io/result_writer.hpp"
 #include "vochart/report/narrative.hpp"
@@ -55,9 +56,12 @@ Data parameters(const Scenario& s) {
       parameter("rudder limit", fixed(d.rudder_limit_deg, 1), "°", "|δ| and |δd| bound"));
   list.push_back(parameter("KP / KI / KD", fmt::format("{} / {} / {}", g.kp, g.ki, g.kd), "°/°",
                            "incremental PID autopilot (paper eq. 2)"));
-  list.push_back(
-      parameter("policy", "nearest-current", "",
-                "keep speed, steer the admissible course nearest the reference (paper)"));
+  const bool colreg = a.policy == PolicyKind::Colreg;
+  list.push_back(parameter("policy", std::string(policy_name(a.policy)), "",
+                           colreg ? "COLREG-aware: starboard for head-on and give-way ships, stand "
+                                    "on until Rule 17 allows, then back to the route"
+                                  : "keep speed, steer the admissible course nearest the "
+                                    "reference (paper)"));
   list.push_back(
       parameter("reference course",
                 a.reference == AvoidanceSettings::Reference::SetCourse ? "set" : "current", "",
@@ -69,6 +73,18 @@ Data parameters(const Scenario& s) {
                            "m", "targets farther away are ignored"));
   list.push_back(parameter("TCPA horizon", a.tcpa_horizon_s ? time_text(*a.tcpa_horizon_s) : "off",
                            "", "truncated VO: conflict only if TCPA ≤ horizon"));
+  if (colreg) {
+    list.push_back(parameter("clearance buffer", fixed(a.clearance_buffer, 2), "",
+                             "cones planned for R·(1 + buffer)"));
+    list.push_back(parameter("least alteration", fixed(a.min_alteration_deg, 1), "°",
+                             "an avoiding turn is at least this (Rule 8: readily apparent)"));
+    list.push_back(parameter("stand-on alteration", fixed(a.stand_on_alteration_deg, 1), "°",
+                             "a stand-on ship that must act turns this far"));
+    list.push_back(parameter("hysteresis", fixed(a.hysteresis_deg, 1), "°",
+                             "beyond a cone edge, and clear of every cone to take up the route"));
+    list.push_back(parameter("route lookahead", fixed(a.route_lookahead_m, 0), "m",
+                             "line-of-sight guidance back to the route"));
+  }
   list.push_back(parameter("h / Δc", fmt::format("{} / {}", s.step_s, s.control_period_s), "s",
                            "RK4 step / control period"));
   list.push_back(parameter("duration", time_text(s.duration_s), "", "simulated time"));

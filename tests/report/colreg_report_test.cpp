@@ -101,3 +101,23 @@ TEST_CASE("the batch index, summary and junit carry the COLREG review", "[report
   CHECK(std::system(("xmllint --noout " + file.string()).c_str()) == 0);
   std::filesystem::remove(file);
 }
+
+TEST_CASE("the parameters table names the policy that steered the run, with its own settings",
+          "[report][colreg]") {
+  for (const PolicyKind policy : {PolicyKind::NearestCurrent, PolicyKind::Colreg}) {
+    Scenario s = io::load_scenario_file(std::string(vochart::test::source_dir()) +
+                                        "/scenarios/tian2015-scenario1.yaml");
+    s.avoidance.policy = policy;
+    const SimResult r = simulate(s);
+    report::ScenarioPage page;
+    page.result = &r;
+    const std::string html =
+        report::render_scenario_page(page, report::load_templates(std::nullopt));
+    const bool colreg = policy == PolicyKind::Colreg;
+    INFO((colreg ? "colreg" : "nearest-current"));
+    CHECK_THAT(html, Contains(std::string("<tr><td>policy</td><td class=\"num\">") +
+                              (colreg ? "colreg" : "nearest-current") + "</td>"));
+    CHECK((html.find("<tr><td>least alteration</td>") != std::string::npos) == colreg);
+    CHECK((html.find("<tr><td>route lookahead</td>") != std::string::npos) == colreg);
+  }
+}
