@@ -20,11 +20,9 @@ namespace fs = std::filesystem;
 const std::string kScenario1 =
     std::string(VOCHART_SOURCE_DIR) + "/scenarios/tian2015-scenario1.yaml";
 
-// A run as a sweep makes it: the outcome facts and the COLREG review, no instant recorded.
-void BM_Scenario1SweepRun(benchmark::State& state) {
+// Runs of scenario 1, one seed after another, simulated with `options`.
+void run_scenario1(benchmark::State& state, const SimOptions& options) {
   const Scenario s = io::load_scenario_file(kScenario1);
-  SimOptions options;
-  options.record_instants = false;
   std::uint64_t seed = 1;
   for (auto _ : state) {
     Scenario run = s;
@@ -33,21 +31,21 @@ void BM_Scenario1SweepRun(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
+
+// A run as a sweep makes it: the outcome facts and the COLREG review, no instant recorded.
+void BM_Scenario1SweepRun(benchmark::State& state) {
+  SimOptions options;
+  options.record_instants = false;
+  run_scenario1(state, options);
+}
 BENCHMARK(BM_Scenario1SweepRun)->Unit(benchmark::kMillisecond);
 
 // The same run recording an instant every Arg tenths of a second (1: every control instant, as
 // `vochart simulate` and the reports do), with events and key frames.
 void BM_Scenario1RunRecording(benchmark::State& state) {
-  const Scenario s = io::load_scenario_file(kScenario1);
   SimOptions options;
   options.record_interval_s = static_cast<double>(state.range(0)) / 10.0;
-  std::uint64_t seed = 1;
-  for (auto _ : state) {
-    Scenario run = s;
-    run.seed = seed++;
-    benchmark::DoNotOptimize(simulate(run, options));
-  }
-  state.SetItemsProcessed(state.iterations());
+  run_scenario1(state, options);
 }
 BENCHMARK(BM_Scenario1RunRecording)->Arg(1)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond);
 

@@ -130,10 +130,8 @@ class ColregPolicy final : public Policy {
 bool ColregPolicy::clear_of_route(const TargetView& target) const {
   const double clear_m =
       return_detail::kBeyondRisk * std::max(colreg_.risk_dcpa_m, target.radius_m);
-  const Route& route = follower_.route();
-  const double c = deg_to_rad(route.leg_course_deg(follower_.leg()));
-  const double target_xte = (target.position_m - route.leg_start(follower_.leg()))
-                                .dot(Eigen::Vector2d(-std::sin(c), std::cos(c)));
+  const double target_xte =
+      follower_.route().along_and_across_m(follower_.leg(), target.position_m).y();
   const double own_xte = follower_.cross_track_m();
   const double side = own_xte < 0.0 ? -1.0 : 1.0;  // of the route the own ship is on
   // Farther from the route than the own ship, or beyond it by the clearance.

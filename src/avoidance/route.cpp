@@ -27,13 +27,18 @@ Route::Route(const Eigen::Vector2d& start_m, double initial_course_deg,
   length_m_.back() = std::numeric_limits<double>::infinity();
 }
 
+Eigen::Vector2d Route::along_and_across_m(std::size_t leg, const Eigen::Vector2d& p) const {
+  const double c = deg_to_rad(course_deg_[leg]);
+  const Eigen::Vector2d off = p - points_[leg];
+  return {off.dot(Eigen::Vector2d(std::cos(c), std::sin(c))),
+          off.dot(Eigen::Vector2d(-std::sin(c), std::cos(c)))};
+}
+
 double RouteFollower::update(const Eigen::Vector2d& position_m) {
   for (;;) {
-    const double c = deg_to_rad(route_.leg_course_deg(leg_));
-    const Eigen::Vector2d off = position_m - route_.leg_start(leg_);
-    const double along = off.dot(Eigen::Vector2d(std::cos(c), std::sin(c)));
-    cross_track_m_ = off.dot(Eigen::Vector2d(-std::sin(c), std::cos(c)));
-    if (leg_ + 1 >= route_.legs() || along < route_.leg_length_m(leg_)) return cross_track_m_;
+    const Eigen::Vector2d at = route_.along_and_across_m(leg_, position_m);
+    cross_track_m_ = at.y();
+    if (leg_ + 1 >= route_.legs() || at.x() < route_.leg_length_m(leg_)) return cross_track_m_;
     ++leg_;
   }
 }

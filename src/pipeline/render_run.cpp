@@ -8,7 +8,6 @@
 #include "vochart/io/safe_write.hpp"
 #include "vochart/pipeline/runs.hpp"
 #include "vochart/render3d/spacetime.hpp"
-#include "vochart/sim/keyframes.hpp"
 #include "vochart/sim/simulator.hpp"
 
 namespace vochart::pipeline {
@@ -21,9 +20,11 @@ RenderOutcome render_scenario(const ScenarioInput& input, const RenderSettings& 
     throw InputError(fmt::format("{}: --frames {} s lies after the end of the run ({} s)",
                                  input.origin, times->back(), input.scenario.duration_s));
   }
-  SimResult result = simulate(input.scenario);
-  // Times asked for replace the run's key frames everywhere, so the chart is framed on them.
-  if (times) result.keyframes = keyframes_at(result, *times);
+  // Times asked for are the run's key frames, as a scenario's keyframes_s would be, so every
+  // figure (and its framing) is of them.
+  Scenario scenario = input.scenario;
+  if (times) scenario.keyframe_times_s = *times;
+  const SimResult result = simulate(scenario);
   const std::vector<KeyFrame>& frames = result.keyframes;
   const auto folder = io::output_folder(settings.output_dir, input.folder);
   std::vector<const FigureFormat*> formats = settings.formats;

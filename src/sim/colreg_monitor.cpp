@@ -76,7 +76,7 @@ void ColregMonitor::observe_target(std::size_t i, const Instant& in, const Encou
       a.most_port = {0.0, t};
       m.action = a;
       m.window_open = true;
-      if (!m.running) m.running = Running{t, course, {0.0, t}, {INFINITY, t}, o, {}};
+      if (!m.running) m.running = Running::begin(t, course, o);
     }
   }
   if (u.fixed) {
@@ -85,7 +85,7 @@ void ColregMonitor::observe_target(std::size_t i, const Instant& in, const Encou
       m.after.reset();
     }
     m.held = EncounterEpisode{u.type, t, std::nullopt, t, u.geometry};
-    if (!m.running) m.running = Running{t, course, {0.0, t}, {INFINITY, t}, o, {}};
+    if (!m.running) m.running = Running::begin(t, course, o);
     m.course_at_fix = o.target_course_deg;
     m.may_act_decided = false;
     m.may_act_s.reset();
@@ -163,7 +163,6 @@ void ColregMonitor::end_episode(std::size_t i, double t_s, std::optional<double>
     const double range = at_cpa ? m.at_cpa->range_m : r.closest.value;
     events_.push_back({*passed_s, EventKind::EncounterPassed, i, range, e.episode.type});
   }
-  m.record.episodes.push_back(e.episode);
   m.ended.push_back(e);
   m.after = r.crossing;
   m.running.reset();
@@ -185,6 +184,7 @@ ColregRecord ColregMonitor::finish() {
     const ReviewedTarget who{scenario_.colreg, scenario_.targets[i].name,
                              scenario_.targets[i].radius_m};
     for (std::size_t e = 0; e < m.ended.size(); ++e) {
+      m.record.episodes.push_back(m.ended[e].episode);
       for (RuleCheck& c : review_episode(who, m.ended[e], e))
         m.record.checks.push_back(std::move(c));
     }

@@ -58,6 +58,10 @@ class ColregMonitor {
     Extreme closest{INFINITY, 0.0};
     EncounterObservation at_closest;
     Crossing crossing;
+    /// From this instant, the own ship on `course_deg`, the target as `o` sees it.
+    static Running begin(double t_s, double course_deg, const EncounterObservation& o) {
+      return {t_s, course_deg, {0.0, t_s}, {INFINITY, t_s}, o, {}};
+    }
   };
   // The running values as they were at the CPA candidate (TCPA ≤ 0 since then).
   struct AtCpa {

@@ -22,6 +22,9 @@ class Route {
   double leg_course_deg(std::size_t leg) const { return course_deg_[leg]; }
   /// The leg's length (infinite for the last).
   double leg_length_m(std::size_t leg) const { return length_m_[leg]; }
+  /// Where `p` lies against the leg: along it from its start, and across it (+ to starboard of
+  /// its direction), in metres.
+  Eigen::Vector2d along_and_across_m(std::size_t leg, const Eigen::Vector2d& p) const;
   /// Every point of the route: the start, then the waypoints.
   const std::vector<Eigen::Vector2d>& points() const { return points_; }
 
