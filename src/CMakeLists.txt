@@ -10,6 +10,11 @@ if(VOCHART_WITH_OSMESA)
   pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
   if(OSMESA_FOUND)
     set(VOCHART_HAS_OSMESA ON)
+    # Its headers only: render3d loads libOSMesa when the 3D view is first drawn
+    # (src/render3d/gl_api.hpp says why).
+    add_library(vochart_osmesa_api INTERFACE)
+    target_include_directories(vochart_osmesa_api INTERFACE ${OSMESA_INCLUDE_DIRS})
+    target_link_libraries(vochart_osmesa_api INTERFACE ${CMAKE_DL_LIBS})
   else()
     message(WARNING "VOCHART_WITH_OSMESA is ON but pkg-config finds no osmesa: "
                     "the 3D space-time view will be unavailable")
@@ -19,7 +24,8 @@ set(VOCHART_HAS_OSMESA ${VOCHART_HAS_OSMESA} CACHE INTERNAL "whether vochart_ren
 if(VOCHART_HAS_OSMESA)
   set(VOCHART_render3d_EXCLUDED_SOURCES unavailable_backend.cpp)
 else()
-  set(VOCHART_render3d_EXCLUDED_SOURCES osmesa_context.cpp offscreen_renderer.cpp gl_world.cpp)
+  set(VOCHART_render3d_EXCLUDED_SOURCES osmesa_context.cpp offscreen_renderer.cpp gl_world.cpp
+      gl_api.cpp)
 endif()
 
 foreach(layer IN LISTS VOCHART_LAYERS)

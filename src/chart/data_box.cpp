@@ -25,15 +25,20 @@ void panel(DisplayList& out, const std::string& role, const RectMm& box, const C
                fill(st.page)});
 }
 
-Text make_text(const ChartStyle& st, std::string s, PointMm at, Anchor align, bool bold) {
+Text token_text(const ChartStyle& st, std::string s, PointMm at, Anchor align,
+                const std::string& token, bool bold) {
   Text t;
   t.text = std::move(s);
   t.anchor = at;
   t.align = align;
   t.size_mm = st.text_mm;
   t.bold = bold;
-  t.token = st.text;
+  t.token = token;
   return t;
+}
+
+Text make_text(const ChartStyle& st, std::string s, PointMm at, Anchor align, bool bold) {
+  return token_text(st, std::move(s), at, align, st.text, bold);
 }
 
 std::string tcpa_text(const ClosestApproach& cpa) {

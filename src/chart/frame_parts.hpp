@@ -142,6 +142,9 @@ int data_box_rows(const Decision& decision);
 void panel(DisplayList& out, const std::string& role, const RectMm& box, const ChartStyle& st);
 /// A furniture text at the style's size.
 Text make_text(const ChartStyle& st, std::string s, PointMm at, Anchor align, bool bold = false);
+/// The same in the colour of `token`.
+Text token_text(const ChartStyle& st, std::string s, PointMm at, Anchor align,
+                const std::string& token, bool bold = false);
 /// What a legend explains besides what every frame shows: the kinds of things in its frames.
 struct LegendContent {
   bool any_static = false;

@@ -15,6 +15,8 @@ namespace vochart::chart {
 
 namespace {
 
+using detail::token_text;
+
 double nice_step(double span, int target_ticks) {
   const double raw = span / std::max(1, target_ticks);
   const double mag = std::pow(10.0, std::floor(std::log10(raw)));
@@ -29,17 +31,6 @@ std::string tick_text(double v, double step, bool courses) {
   const int decimals = step >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
   const std::string s = fmt::format("{:.{}f}", std::abs(v), decimals);
   return (v < 0 && s.find_first_not_of("0.") != std::string::npos ? "−" : "") + s;
-}
-
-Text label_text(const ChartStyle& st, std::string s, PointMm at, Anchor a,
-                const std::string& token) {
-  Text t;
-  t.text = std::move(s);
-  t.anchor = at;
-  t.align = a;
-  t.size_mm = st.text_mm;
-  t.token = token;
-  return t;
 }
 
 // The value axis: the data's range (clamped to the spec's limits), widened to whole ticks.
@@ -132,7 +123,7 @@ DisplayList draw_plot(const PlotSpec& spec, double width_mm, double height_mm, c
     out.add(Layer::Furniture, "plot:tick",
             Path{{{area.x_mm - st.time_mark_mm, y}, {area.x_mm, y}}, false, axis, std::nullopt});
     out.add(Layer::Text, "plot:y-tick",
-            label_text(st, tick_text(v, y_step, spec.courses),
+            token_text(st, tick_text(v, y_step, spec.courses),
                        {area.x_mm - st.time_mark_mm - st.gap_mm * 0.5, y}, Anchor::Right, st.text));
   }
   for (double t : detail::multiples_within(t0, t1 + t_step * 1e-6, t_step, kMaxTicks)) {
@@ -145,7 +136,7 @@ DisplayList draw_plot(const PlotSpec& spec, double width_mm, double height_mm, c
                  axis,
                  std::nullopt});
     out.add(Layer::Text, "plot:x-tick",
-            label_text(st, tick_text(t, t_step, false),
+            token_text(st, tick_text(t, t_step, false),
                        {x, area.bottom_mm() + st.time_mark_mm + st.gap_mm * 0.7}, Anchor::Top,
                        st.text));
   }
@@ -157,10 +148,10 @@ DisplayList draw_plot(const PlotSpec& spec, double width_mm, double height_mm, c
                axis,
                std::nullopt});
   out.add(Layer::Text, "plot:x-label",
-          label_text(st, spec.x_label, {area.right_mm(), height_mm - pad}, Anchor::BottomRight,
+          token_text(st, spec.x_label, {area.right_mm(), height_mm - pad}, Anchor::BottomRight,
                      st.text));
   out.add(Layer::Text, "plot:y-label",
-          label_text(st, spec.y_label, {pad, pad}, Anchor::TopLeft, st.text));
+          token_text(st, spec.y_label, {pad, pad}, Anchor::TopLeft, st.text));
   // Values beyond the spec's limits are cut at the axis; say so there, with a wedge pointing
   // the way the line leaves the plot.
   auto clip_note = [&](bool low, double limit) {
@@ -178,7 +169,7 @@ DisplayList draw_plot(const PlotSpec& spec, double width_mm, double height_mm, c
                                          tick_text(limit, y_step, spec.courses),
                                          spec.y_unit.empty() ? "" : " " + spec.y_unit);
     Text t =
-        label_text(st, what, {low ? x + cap + st.gap_mm * 0.5 : x - st.gap_mm * 0.5, top + cap / 2},
+        token_text(st, what, {low ? x + cap + st.gap_mm * 0.5 : x - st.gap_mm * 0.5, top + cap / 2},
                    low ? Anchor::Left : Anchor::Right, st.text_secondary);
     t.backing = FillStyle{st.paper, 0.8};
     out.add(Layer::Text, low ? "plot:clip-note:low" : "plot:clip-note:high", t);
@@ -193,7 +184,7 @@ DisplayList draw_plot(const PlotSpec& spec, double width_mm, double height_mm, c
                  false,
                  stroke(st.text_secondary, st.thin_mm, st.dash_mm),
                  std::nullopt});
-    Text k = label_text(st, fmt::format("({})", label),
+    Text k = token_text(st, fmt::format("({})", label),
                         {x + st.gap_mm * 0.5, area.y_mm + st.gap_mm * 0.5}, Anchor::TopLeft,
                         st.text_secondary);
     k.backing = FillStyle{st.paper, 0.8};
@@ -206,7 +197,7 @@ DisplayList draw_plot(const PlotSpec& spec, double width_mm, double height_mm, c
                  false,
                  stroke(l.token, st.medium_mm, st.dash_mm),
                  std::nullopt});
-    Text t = label_text(st, l.label, {area.right_mm() - st.gap_mm, y - st.gap_mm * 0.5},
+    Text t = token_text(st, l.label, {area.right_mm() - st.gap_mm, y - st.gap_mm * 0.5},
                         Anchor::BottomRight, l.token);
     t.backing = FillStyle{st.paper, 0.8};
     out.add(Layer::Text, "plot:level-label", t);
@@ -240,7 +231,7 @@ DisplayList draw_plot(const PlotSpec& spec, double width_mm, double height_mm, c
     const double sample_w = 2.2 * st.text_mm;
     const double y = pad + 0.5 * kCapHeightEm * st.text_mm;
     out.add(Layer::Text, "plot:legend:" + s.label,
-            label_text(st, s.label, {legend_x, y}, Anchor::Right, st.text));
+            token_text(st, s.label, {legend_x, y}, Anchor::Right, st.text));
     legend_x -= text_w + st.gap_mm;
     out.add(Layer::FurnitureContent, "plot:legend-sample:" + s.label,
             Path{{{legend_x - sample_w, y}, {legend_x, y}}, false, line_style, std::nullopt});
@@ -264,7 +255,7 @@ DisplayList draw_plot(const PlotSpec& spec, double width_mm, double height_mm, c
   for (const PlotMarker& m : spec.markers) {
     const PointMm at{px(m.t_s), py(m.value)};
     if (!area.contains(at)) continue;
-    Text t = label_text(st, m.label, at, Anchor::TopLeft, m.token);
+    Text t = token_text(st, m.label, at, Anchor::TopLeft, m.token);
     t.backing = FillStyle{st.paper, 0.8};
     out.add(Layer::Text, "plot:marker-label", placer.place(t, at, marker_mm / 2 + st.gap_mm));
   }

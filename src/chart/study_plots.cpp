@@ -18,6 +18,7 @@ namespace {
 
 using detail::fill;
 using detail::stroke;
+using detail::token_text;
 
 constexpr int kMaxTicks = 12;
 constexpr std::size_t kMaxRateRows = 200;  // a taller figure would not be read; the table has all
@@ -45,17 +46,6 @@ double tick_step(double span, int ticks) {
 std::string tick_label(double v, double step) {
   const int decimals = step >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
   return fmt::format("{:.{}f}", std::abs(v) < step * 1e-6 ? 0.0 : v, decimals);
-}
-
-Text text_at(const ChartStyle& st, std::string s, PointMm at, Anchor align,
-             const std::string& token) {
-  Text t;
-  t.text = std::move(s);
-  t.anchor = at;
-  t.align = align;
-  t.size_mm = st.text_mm;
-  t.token = token;
-  return t;
 }
 
 // Labels longer than `max_mm` are cut with an ellipsis.
@@ -87,8 +77,8 @@ void draw_x_axis(DisplayList& out, const ChartStyle& st, const RectMm& area, con
     out.add(Layer::Graticule, "plot:grid",
             Path{{{px, area.y_mm}, {px, area.bottom_mm()}}, false, grid, std::nullopt});
     out.add(Layer::Text, "plot:x-tick",
-            text_at(st, tick_label(v, x.step), {px, area.bottom_mm() + st.gap_mm * 1.2},
-                    Anchor::Top, st.text));
+            token_text(st, tick_label(v, x.step), {px, area.bottom_mm() + st.gap_mm * 1.2},
+                       Anchor::Top, st.text));
   }
   out.add(Layer::Furniture, "plot:axes",
           Path{{{area.x_mm, area.y_mm},
@@ -98,8 +88,8 @@ void draw_x_axis(DisplayList& out, const ChartStyle& st, const RectMm& area, con
                axis,
                std::nullopt});
   out.add(Layer::Text, "plot:x-label",
-          text_at(st, label, {area.right_mm(), area.bottom_mm() + 2.8 * st.text_mm},
-                  Anchor::BottomRight, st.text));
+          token_text(st, label, {area.right_mm(), area.bottom_mm() + 2.8 * st.text_mm},
+                     Anchor::BottomRight, st.text));
 }
 
 }  // namespace
@@ -134,19 +124,20 @@ DisplayList build_ecdf_plot(const std::vector<EcdfCurve>& curves, const std::str
     out.add(Layer::Graticule, "plot:grid",
             Path{{{area.x_mm, py(f)}, {area.right_mm(), py(f)}}, false, grid, std::nullopt});
     out.add(Layer::Text, "plot:y-tick",
-            text_at(st, fmt::format("{:.2f}", f), {area.x_mm - st.gap_mm, py(f)}, Anchor::Right,
-                    st.text));
+            token_text(st, fmt::format("{:.2f}", f), {area.x_mm - st.gap_mm, py(f)}, Anchor::Right,
+                       st.text));
   }
   out.add(Layer::Text, "plot:y-label",
-          text_at(st, "share of runs ≤ x", {pad, pad}, Anchor::TopLeft, st.text));
+          token_text(st, "share of runs ≤ x", {pad, pad}, Anchor::TopLeft, st.text));
   const double r_x = x.px(area, 1.0);
   out.add(Layer::Hazards, "plot:radius",
           Path{{{r_x, area.y_mm}, {r_x, area.bottom_mm()}},
                false,
                stroke(st.danger, st.medium_mm, st.dash_mm),
                std::nullopt});
-  out.add(Layer::Text, "plot:radius-label",
-          text_at(st, "R", {r_x + st.gap_mm, area.y_mm + st.gap_mm}, Anchor::TopLeft, st.danger));
+  out.add(
+      Layer::Text, "plot:radius-label",
+      token_text(st, "R", {r_x + st.gap_mm, area.y_mm + st.gap_mm}, Anchor::TopLeft, st.danger));
 
   for (std::size_t i = 0; i < curves.size(); ++i) {
     const EcdfCurve& c = curves[i];
@@ -171,10 +162,10 @@ DisplayList build_ecdf_plot(const std::vector<EcdfCurve>& curves, const std::str
     out.add(Layer::FurnitureContent, "plot:legend-sample:" + c.label,
             Path{{{area.x_mm, y}, {area.x_mm + 2.2 * st.text_mm, y}}, false, style, std::nullopt});
     out.add(Layer::Text, "plot:legend:" + c.label,
-            text_at(st,
-                    fitted(fmt::format("{} ({} runs)", c.label, c.sorted_values.size()), st.text_mm,
-                           area.width_mm - 3 * st.text_mm),
-                    {area.x_mm + 2.6 * st.text_mm, y}, Anchor::Left, st.text));
+            token_text(st,
+                       fitted(fmt::format("{} ({} runs)", c.label, c.sorted_values.size()),
+                              st.text_mm, area.width_mm - 3 * st.text_mm),
+                       {area.x_mm + 2.6 * st.text_mm, y}, Anchor::Left, st.text));
   }
   out.sort_by_layer();
   return out;
@@ -208,7 +199,8 @@ DisplayList build_rate_plot(const std::vector<RateBar>& all_bars, std::optional<
   }
   x.step = tick_step(x.hi, 5);
   draw_x_axis(out, st, area, x, "violation rate (share of runs inside R)");
-  out.add(Layer::Text, "plot:y-label", text_at(st, "cell", {pad, pad}, Anchor::TopLeft, st.text));
+  out.add(Layer::Text, "plot:y-label",
+          token_text(st, "cell", {pad, pad}, Anchor::TopLeft, st.text));
   if (threshold) {
     const double tx = x.px(area, *threshold);
     out.add(Layer::Hazards, "plot:threshold",
@@ -217,8 +209,8 @@ DisplayList build_rate_plot(const std::vector<RateBar>& all_bars, std::optional<
                  stroke(st.danger, st.medium_mm, st.dash_mm),
                  std::nullopt});
     out.add(Layer::Text, "plot:threshold-label",
-            text_at(st, fmt::format("check {:g}", *threshold), {tx, area.y_mm - st.gap_mm * 0.5},
-                    Anchor::Bottom, st.danger));
+            token_text(st, fmt::format("check {:g}", *threshold), {tx, area.y_mm - st.gap_mm * 0.5},
+                       Anchor::Bottom, st.danger));
   }
   for (std::size_t i = 0; i < bars.size(); ++i) {
     const RateBar& b = bars[i];
@@ -226,8 +218,8 @@ DisplayList build_rate_plot(const std::vector<RateBar>& all_bars, std::optional<
     const bool over = threshold && b.rate > *threshold;
     const std::string token = over ? st.danger : st.text;
     out.add(Layer::Text, "plot:row-label:" + b.label,
-            text_at(st, fitted(b.label, st.text_mm, label_w), {area.x_mm - st.gap_mm * 2, y},
-                    Anchor::Right, st.text));
+            token_text(st, fitted(b.label, st.text_mm, label_w), {area.x_mm - st.gap_mm * 2, y},
+                       Anchor::Right, st.text));
     out.add(Layer::Tracks, "plot:interval:" + b.label,
             Path{{{x.px(area, b.low), y}, {x.px(area, b.high), y}},
                  false,
@@ -248,8 +240,8 @@ DisplayList build_rate_plot(const std::vector<RateBar>& all_bars, std::optional<
                    stroke(token, st.thin_mm),
                    fill(token)});
     out.add(Layer::Text, "plot:count:" + b.label,
-            text_at(st, fmt::format("{} runs", b.runs), {area.right_mm() + st.gap_mm * 2, y},
-                    Anchor::Left, st.text_secondary));
+            token_text(st, fmt::format("{} runs", b.runs), {area.right_mm() + st.gap_mm * 2, y},
+                       Anchor::Left, st.text_secondary));
   }
   out.sort_by_layer();
   return out;
@@ -275,26 +267,26 @@ DisplayList build_heat_map(const HeatMap& map, const FigurePreset& preset) {
   out.height_mm = grid.bottom_mm() + pad;
   const double cell_w = grid.width_mm / static_cast<double>(nc);
   out.add(Layer::Text, "heatmap:title",
-          text_at(st, map.title, {pad, pad}, Anchor::TopLeft, st.text));
+          token_text(st, map.title, {pad, pad}, Anchor::TopLeft, st.text));
   out.add(Layer::Text, "heatmap:row-label",
-          text_at(st, map.row_label, {pad, grid.y_mm - st.gap_mm}, Anchor::BottomLeft,
-                  st.text_secondary));
-  out.add(
-      Layer::Text, "heatmap:column-label",
-      text_at(st, map.column_label, {grid.right_mm(), pad}, Anchor::TopRight, st.text_secondary));
+          token_text(st, map.row_label, {pad, grid.y_mm - st.gap_mm}, Anchor::BottomLeft,
+                     st.text_secondary));
+  out.add(Layer::Text, "heatmap:column-label",
+          token_text(st, map.column_label, {grid.right_mm(), pad}, Anchor::TopRight,
+                     st.text_secondary));
   double top = 0.0;
   for (double v : map.values) top = std::isfinite(v) ? std::max(top, v) : top;
   for (std::size_t c = 0; c < map.columns.size(); ++c) {
     out.add(Layer::Text, "heatmap:column:" + map.columns[c],
-            text_at(st, map.columns[c],
-                    {grid.x_mm + (static_cast<double>(c) + 0.5) * cell_w, grid.y_mm - st.gap_mm},
-                    Anchor::Bottom, st.text));
+            token_text(st, map.columns[c],
+                       {grid.x_mm + (static_cast<double>(c) + 0.5) * cell_w, grid.y_mm - st.gap_mm},
+                       Anchor::Bottom, st.text));
   }
   for (std::size_t r = 0; r < map.rows.size(); ++r) {
     const double y0 = grid.y_mm + static_cast<double>(r) * cell_h;
     out.add(Layer::Text, "heatmap:row:" + map.rows[r],
-            text_at(st, map.rows[r], {grid.x_mm - st.gap_mm * 2, y0 + cell_h / 2}, Anchor::Right,
-                    st.text));
+            token_text(st, map.rows[r], {grid.x_mm - st.gap_mm * 2, y0 + cell_h / 2}, Anchor::Right,
+                       st.text));
     for (std::size_t c = 0; c < map.columns.size(); ++c) {
       const std::size_t k = r * map.columns.size() + c;
       const double v = k < map.values.size() ? map.values[k] : std::nan("");
@@ -309,12 +301,12 @@ DisplayList build_heat_map(const HeatMap& map, const FigurePreset& preset) {
               Path{box, true, stroke(st.border, st.thin_mm), shade});
       const std::string token = share > 0.6 ? st.paper : st.text;
       out.add(Layer::Text, "heatmap:value",
-              text_at(st, std::isfinite(v) ? fmt::format("{:.4f}", v) : "no runs",
-                      {x0 + cell_w / 2, y0 + cell_h * 0.42}, Anchor::Centre, token));
+              token_text(st, std::isfinite(v) ? fmt::format("{:.4f}", v) : "no runs",
+                         {x0 + cell_w / 2, y0 + cell_h * 0.42}, Anchor::Centre, token));
       if (k < map.notes.size() && !map.notes[k].empty()) {
         out.add(Layer::Text, "heatmap:note",
-                text_at(st, map.notes[k], {x0 + cell_w / 2, y0 + cell_h * 0.75}, Anchor::Centre,
-                        token));
+                token_text(st, map.notes[k], {x0 + cell_w / 2, y0 + cell_h * 0.75}, Anchor::Centre,
+                           token));
       }
     }
   }

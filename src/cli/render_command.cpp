@@ -39,7 +39,7 @@ std::vector<double> parse_frame_times(const std::string& spec) {
 }
 
 scene3d::SpacetimeOptions spacetime_options(const RenderCommandOptions& o) {
-  if (!render3d::is_available()) throw InputError(render3d::kUnavailableMessage);
+  render3d::require_available();
   const ParsedSize px = parse_size(o.spacetime_size, "--spacetime-size", kPixelSizeRule);
   scene3d::SpacetimeOptions st;
   st.width_px = static_cast<int>(px.width);

@@ -19,10 +19,10 @@ namespace {
 constexpr int kMaxLevel = 9;  // 12 is 8 % smaller still on a key frame but 15 times slower
 
 struct Scratch {
-  std::vector<std::uint8_t> rows;      // filter byte 0 and the RGB row, per row
-  std::vector<std::uint8_t> filtered;  // adaptively filtered rows (Max only)
-  std::vector<std::uint8_t> zlib;
-  std::vector<std::uint8_t> alternative;
+  LargeBuffer rows;      // filter byte 0 and the RGB row, per row
+  LargeBuffer filtered;  // adaptively filtered rows (Max only)
+  LargeBuffer zlib;
+  LargeBuffer alternative;
 };
 
 Scratch& scratch() {
@@ -38,9 +38,8 @@ std::uint8_t paeth(int a, int b, int c) {
 
 // Per row, the filter (PNG specification 9.2) whose output has the least sum of absolute
 // values as signed bytes: the heuristic the specification recommends (12.8).
-void filter_adaptively(const std::vector<std::uint8_t>& rows, std::size_t row_bytes,
-                       std::vector<std::uint8_t>& out) {
-  out.resize(rows.size());
+void filter_adaptively(std::span<const std::uint8_t> rows, std::size_t row_bytes,
+                       std::span<std::uint8_t> out) {
   const std::size_t line = row_bytes + 1;
   std::array<std::vector<std::uint8_t>, 5> candidate;
   for (auto& c : candidate) c.resize(row_bytes);
@@ -63,7 +62,7 @@ void filter_adaptively(const std::vector<std::uint8_t>& rows, std::size_t row_by
     for (std::size_t f = 1; f < 5; ++f)
       if (cost[f] < cost[best]) best = f;
     out[y * line] = static_cast<std::uint8_t>(best);
-    std::copy(candidate[best].begin(), candidate[best].end(), out.begin() + y * line + 1);
+    std::copy(candidate[best].begin(), candidate[best].end(), out.data() + y * line + 1);
   }
 }
 
@@ -75,20 +74,22 @@ std::span<const std::uint8_t> compress(const ImageView& image, PngCompression co
   Scratch& s = scratch();
   const std::size_t row_bytes = static_cast<std::size_t>(image.width_px) * 3;
   const std::size_t line = row_bytes + 1;
-  s.rows.resize(line * static_cast<std::size_t>(image.height_px));
+  const std::span<std::uint8_t> rows =
+      s.rows.resize(line * static_cast<std::size_t>(image.height_px));
   for (int y = 0; y < image.height_px; ++y) {
-    std::uint8_t* out = s.rows.data() + static_cast<std::size_t>(y) * line;
+    std::uint8_t* out = rows.data() + static_cast<std::size_t>(y) * line;
     out[0] = 0;  // filter type None
     image.rgb_row(y, out + 1);
   }
   if (compression == PngCompression::Fast) {
-    const std::size_t size = detail::zlib_fast(s.rows, s.zlib);  // resizes s.zlib: data() after
+    const std::size_t size = detail::zlib_fast(rows, s.zlib);  // grows s.zlib: data() after
     return {s.zlib.data(), size};
   }
   // Flat charts compress best unfiltered, gradients filtered: keep the smaller.
-  const std::size_t plain = detail::zlib_small(s.rows, kMaxLevel, s.zlib);
-  filter_adaptively(s.rows, row_bytes, s.filtered);
-  const std::size_t filtered = detail::zlib_small(s.filtered, kMaxLevel, s.alternative);
+  const std::size_t plain = detail::zlib_small(rows, kMaxLevel, s.zlib);
+  const std::span<std::uint8_t> filtered_rows = s.filtered.resize(rows.size());
+  filter_adaptively(rows, row_bytes, filtered_rows);
+  const std::size_t filtered = detail::zlib_small(filtered_rows, kMaxLevel, s.alternative);
   if (filtered >= plain) return {s.zlib.data(), plain};
   return {s.alternative.data(), filtered};
 }

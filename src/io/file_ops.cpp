@@ -9,6 +9,8 @@
 #include <cctype>
 #include <cerrno>
 #include <cstring>
+#include <mutex>
+#include <vector>
 
 #include "vochart/core/errors.hpp"
 #include "vochart/io/safe_write.hpp"
@@ -50,6 +52,36 @@ Fd& Fd::operator=(Fd&& other) noexcept {
     fd_ = other.release();
   }
   return *this;
+}
+
+namespace {
+
+std::mutex staging_mutex;
+std::vector<std::filesystem::path> staging_folders;
+
+}  // namespace
+
+void register_staging(const std::filesystem::path& folder) {
+  const std::lock_guard lock(staging_mutex);
+  staging_folders.push_back(folder.lexically_normal());
+}
+
+void unregister_staging(const std::filesystem::path& folder) {
+  const std::lock_guard lock(staging_mutex);
+  const auto it =
+      std::find(staging_folders.begin(), staging_folders.end(), folder.lexically_normal());
+  if (it != staging_folders.end()) staging_folders.erase(it);
+}
+
+bool in_staging(const std::filesystem::path& folder) {
+  const std::filesystem::path normal = folder.lexically_normal();
+  const std::lock_guard lock(staging_mutex);
+  for (const std::filesystem::path& staging : staging_folders) {
+    if (std::mismatch(staging.begin(), staging.end(), normal.begin(), normal.end()).first ==
+        staging.end())
+      return true;
+  }
+  return false;
 }
 
 std::string system_error(const std::string& what, int error) {

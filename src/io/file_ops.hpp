@@ -48,6 +48,13 @@ Fd open_folder(const std::filesystem::path& folder);
 /// Throws InputError when `name` in `dir` is a symbolic link (`shown` names it in the message).
 void refuse_link(int dir, const std::string& name, const std::string& shown);
 
+/// Staging folders whose files are synced together when the folder is committed (one syncfs
+/// instead of an fsync per file): while registered, write_file_atomic skips the fsync of a file
+/// in one of them or below. Thread-safe.
+void register_staging(const std::filesystem::path& folder);
+void unregister_staging(const std::filesystem::path& folder);
+bool in_staging(const std::filesystem::path& folder);
+
 /// The pid written in a staging or temporary name ("…-<pid>-…"), or 0.
 long pid_in_name(std::string_view name);
 

@@ -72,8 +72,11 @@ void write_file_atomic(const fs::path& file, std::string_view content) {
   try {
     write_all(fd.get(), content, shown);
     // Data before name: after a crash the file holds the old or the new content, never a torn
-    // or empty one.
-    if (::fsync(fd.get()) != 0) throw InputError(system_error(shown + ": cannot sync", errno));
+    // or empty one. In a staging folder the commit syncs every file at once.
+    if (!detail::in_staging(folder)) {
+      if (::fsync(fd.get()) != 0) throw InputError(system_error(shown + ": cannot sync", errno));
+      detail::fault_point("file-synced");
+    }
     if (::close(fd.release()) != 0) throw InputError(system_error(shown + ": cannot write", errno));
     detail::fault_point("file-written");
     if (::renameat(dir.get(), temp.c_str(), dir.get(), name.c_str()) != 0) {

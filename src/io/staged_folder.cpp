@@ -4,6 +4,7 @@
 #include <stdio.h>  // renameat2
 #include <sys/file.h>
 #include <sys/stat.h>
+#include <unistd.h>  // syncfs
 
 #include <cerrno>
 
@@ -67,9 +68,11 @@ StagedFolder::StagedFolder(fs::path target) : target_(std::move(target)) {
   if (staging_.empty()) throw InputError(target_.string() + ": cannot create a staging folder");
   lock_fd_ = ::open(staging_.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
   if (lock_fd_ >= 0) ::flock(lock_fd_, LOCK_EX | LOCK_NB);
+  detail::register_staging(staging_);
 }
 
 StagedFolder::~StagedFolder() {
+  detail::unregister_staging(staging_);
   if (!committed_) remove_tree(staging_);
   if (lock_fd_ >= 0) ::close(lock_fd_);
 }
@@ -80,6 +83,11 @@ void StagedFolder::commit() {
   const std::string staging = staging_.filename().string();
   const Fd dir = detail::open_folder(parent);
   detail::refuse_link(dir.get(), name, target_.string());
+  // The files were written without an fsync each (write_file_atomic): one sync of the
+  // filesystem puts them all on disk before the swap makes them visible.
+  if (::syncfs(detail::open_folder(staging_).get()) != 0)
+    throw InputError(system_error(target_.string() + ": cannot sync", errno));
+  detail::fault_point("folder-synced");
   detail::fault_point("staged");
   const bool had_old = exists_in(dir.get(), name);
   int error = 0;

@@ -1,11 +1,14 @@
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <mutex>
+#include <numeric>
 
 #include "vochart/chart/keyframe_chart.hpp"
 #include "vochart/chart/palette.hpp"
+#include "vochart/core/errors.hpp"
 #include "vochart/core/parallel.hpp"
 #include "vochart/io/result_writer.hpp"
 #include "vochart/io/safe_write.hpp"
@@ -37,6 +40,14 @@ std::string figure_caption(const std::string& stem) {
 }
 
 constexpr const char* kBatchFiles[] = {"index.html", "summary.json", "junit.xml"};
+
+// The report's 3D view.
+scene3d::SpacetimeOptions report_spacetime_view() {
+  scene3d::SpacetimeOptions view;
+  view.width_px = 1280;
+  view.height_px = 960;
+  return view;
+}
 
 constexpr const char* kSpacetimeCaption =
     "Space-time view: north and east on the ground, time rising; the own track passes the "
@@ -71,6 +82,21 @@ std::vector<report::Link> file_links(const std::vector<Figure>& figures, bool sp
   return links;
 }
 
+// The scenarios by their estimated work, most first (ties in input order): the last ones a
+// worker takes are then the shortest, and the workers finish together.
+std::vector<std::size_t> longest_first(const std::vector<ScenarioInput>& inputs) {
+  std::vector<double> work;
+  for (const ScenarioInput& in : inputs) {
+    const Scenario& s = in.scenario;
+    work.push_back(s.duration_s / s.control_period_s * static_cast<double>(1 + s.targets.size()));
+  }
+  std::vector<std::size_t> order(inputs.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return work[a] > work[b]; });
+  return order;
+}
+
 }  // namespace
 
 ScenarioReport report_scenario(const ScenarioInput& input, const ReportSettings& settings,
@@ -88,24 +114,22 @@ ScenarioReport report_scenario(const ScenarioInput& input, const ReportSettings&
   const FigureFormat* svg = &figure_format("svg");
   const std::vector<Figure> figures =
       scenario_figures(r, r.keyframes, chart::figure_preset("double"));
-  const bool spacetime = settings.spacetime && render3d::is_available();
 
-  // Every artifact but the page at once: the data files, each figure in every format, the 3D
-  // view and the thumbnail; then the page, which embeds them.
+  // Every artifact but the page at once: the 3D view first (the longest job, and the first call
+  // loads the GL library), each figure in every format, the data files and the thumbnail; then
+  // the page, which embeds them.
   report::ScenarioPage page;
   SvgStore svgs;
-  const std::size_t data_job = figures.size(), spacetime_job = data_job + 1,
-                    thumbnail_job = data_job + 2;
-  run_parallel(thumbnail_job + 1, threads, [&](std::size_t i) {
-    if (i < figures.size()) {
-      svgs.put(figures[i].stem, write_figure(figures[i], folder.path(), formats, ro, svg));
+  constexpr std::size_t spacetime_job = 0, data_job = 1, thumbnail_job = 2, figure_jobs = 3;
+  run_parallel(figure_jobs + figures.size(), threads, [&](std::size_t i) {
+    if (i >= figure_jobs) {
+      const Figure& figure = figures[i - figure_jobs];
+      svgs.put(figure.stem, write_figure(figure, folder.path(), formats, ro, svg));
     } else if (i == data_job) {
       write_simulation_files(r, folder.path());
-    } else if (i == spacetime_job && spacetime) {
-      scene3d::SpacetimeOptions view;
-      view.width_px = 1280;
-      view.height_px = 960;
-      const std::string png = render3d::render_spacetime_png(r, view, chart::palette(ro.palette));
+    } else if (i == spacetime_job && settings.spacetime && render3d::is_available()) {
+      const std::string png =
+          render3d::render_spacetime_png(r, report_spacetime_view(), chart::palette(ro.palette));
       io::write_file_atomic(folder.path() / "spacetime.png", png);
       page.spacetime = report::Figure{report::data_uri("image/png", png), kSpacetimeCaption};
     } else if (i == thumbnail_job && !r.keyframes.empty()) {
@@ -134,7 +158,7 @@ ScenarioReport report_scenario(const ScenarioInput& input, const ReportSettings&
     if (figure.stem == "composite") page.composite = f;
     if (figure.stem.rfind("plot-", 0) == 0) page.plots.push_back(f);
   }
-  page.files = file_links(figures, spacetime);
+  page.files = file_links(figures, page.spacetime.has_value());
   io::write_file_atomic(folder.path() / "index.html",
                         report::render_scenario_page(page, templates));
   folder.commit();
@@ -158,10 +182,24 @@ BatchOutcome run_batch(const std::vector<ScenarioInput>& inputs, const ReportSet
   // without nesting pools.
   ReportSettings one = settings;
   one.threads = 1;
-  run_parallel(inputs.size(), threads, [&](std::size_t i) {
+  const std::vector<std::size_t> order = longest_first(inputs);
+  // Loading the GL library and making its context takes a quarter of a second, under the lock
+  // every 3D view takes: as a job of its own it runs beside the first scenarios, where else
+  // the second worker would wait for it at its first view.
+  const std::size_t gl_jobs = settings.spacetime && inputs.size() > 1 ? 1 : 0;
+  run_parallel(gl_jobs + inputs.size(), threads, [&](std::size_t job) {
+    if (job < gl_jobs) {
+      try {
+        render3d::prepare_spacetime(report_spacetime_view());
+      } catch (const InputError&) {  // the scenarios' own views say why
+      }
+      return;
+    }
+    const std::size_t i = order[job - gl_jobs];
     ScenarioReport report = report_scenario(inputs[i], one, templates);
-    // The page is written: keep the facts, release the history.
-    report.result.instants = {};
+    // The page is written: keep the facts, release the history (its memory too: `= {}` would
+    // assign an empty list and keep the capacity, tens of megabytes per scenario).
+    report.result.instants = InstantHistory();
     if (progress) {
       progress(inputs.size(), fmt::format("{} {}", report.result.scenario.name,
                                           verdict_status_name(report.result.verdict.status)));

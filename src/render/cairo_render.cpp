@@ -12,6 +12,7 @@
 #include "cairo_painter.hpp"
 #include "vochart/core/check.hpp"
 #include "vochart/core/errors.hpp"
+#include "vochart/image/large_buffer.hpp"
 
 namespace vochart::render {
 
@@ -89,30 +90,50 @@ image::Pixel pixel_of(chart::Rgb colour) { return {colour.r, colour.g, colour.b}
 
 namespace {
 
-// One image surface per thread, reused while the size stays: every pixel is repainted (the page
-// background is opaque), and a fresh 7.7 MB surface costs more in page faults than the drawing.
-// The view is valid until the thread paints again.
+// One pixel buffer per thread, grown to the largest image painted so far and reused for every
+// size: every pixel is repainted (the page background is opaque), and fresh memory for a 7.7 MB
+// image costs more in page faults than the drawing (image/large_buffer.hpp). The view is valid
+// until the thread paints again.
+class ThreadCanvas {
+ public:
+  cairo_surface_t* surface(int width, int height) {
+    if (surface_ && width == width_ && height == height_) return surface_.get();
+    surface_.reset();
+    const int stride = cairo_format_stride_for_width(CAIRO_FORMAT_RGB24, width);
+    check_status(stride > 0 ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_INVALID_STRIDE,
+                 "cannot create a raster surface");
+    const std::size_t bytes = static_cast<std::size_t>(stride) * static_cast<std::size_t>(height);
+    surface_.reset(cairo_image_surface_create_for_data(pixels_.resize(bytes).data(),
+                                                       CAIRO_FORMAT_RGB24, width, height, stride));
+    check_status(cairo_surface_status(surface_.get()), "cannot create a raster surface");
+    width_ = width;
+    height_ = height;
+    return surface_.get();
+  }
+
+ private:
+  image::LargeBuffer pixels_;
+  Surface surface_;
+  int width_ = 0, height_ = 0;
+};
+
 image::ImageView paint_image(const chart::DisplayList& list, const chart::Palette& palette,
                              double dpi) {
   VOCHART_CHECK(dpi >= 10.0 && dpi <= 2400.0, "DPI out of range: " + std::to_string(dpi));
   const int width = pixels_for(list.width_mm, dpi);
   const int height = pixels_for(list.height_mm, dpi);
-  thread_local Surface surface;
-  if (!surface || cairo_image_surface_get_width(surface.get()) != width ||
-      cairo_image_surface_get_height(surface.get()) != height) {
-    surface.reset(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height));
-    check_status(cairo_surface_status(surface.get()), "cannot create a raster surface");
-  }
+  thread_local ThreadCanvas canvas;
+  cairo_surface_t* surface = canvas.surface(width, height);
   {
-    Context cr(cairo_create(surface.get()));
+    Context cr(cairo_create(surface));
     cairo_scale(cr.get(), width / list.width_mm, height / list.height_mm);
     detail::paint_display_list(cr.get(), list, palette);
     check_status(cairo_status(cr.get()), "drawing failed");
   }
-  cairo_surface_flush(surface.get());
+  cairo_surface_flush(surface);
   // RGB24 is Cairo's native-endian xRGB word per pixel.
-  return {cairo_image_surface_get_data(surface.get()), width, height,
-          cairo_image_surface_get_stride(surface.get()), image::PixelLayout::Xrgb32};
+  return {cairo_image_surface_get_data(surface), width, height,
+          cairo_image_surface_get_stride(surface), image::PixelLayout::Xrgb32};
 }
 
 }  // namespace

@@ -1,10 +1,9 @@
 // The 3D passes with legacy fixed-function GL (what OSMesa on llvmpipe offers): one directional
 // light from the upper left, two-sided so the inside of a translucent cylinder shades too.
-#include <GL/gl.h>
-
 #include <algorithm>
 #include <vector>
 
+#include "gl_api.hpp"
 #include "gl_passes.hpp"
 
 namespace vochart::render3d {
@@ -14,60 +13,60 @@ using scene3d::Mesh;
 using scene3d::Scene;
 
 void set_lighting() {
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();  // the light is fixed to the eye, so every view is lit alike
+  gl().glMatrixMode(GL_MODELVIEW);
+  gl().glLoadIdentity();  // the light is fixed to the eye, so every view is lit alike
   const GLfloat direction[] = {-0.45f, 0.65f, 0.62f, 0.0f};
   const GLfloat ambient[] = {0.42f, 0.42f, 0.42f, 1.0f};
   const GLfloat diffuse[] = {0.62f, 0.62f, 0.62f, 1.0f};
   const GLfloat specular[] = {0.35f, 0.35f, 0.35f, 1.0f};
   const GLfloat no_ambient[] = {0.0f, 0.0f, 0.0f, 1.0f};
-  glLightfv(GL_LIGHT0, GL_POSITION, direction);
-  glLightfv(GL_LIGHT0, GL_AMBIENT, ambient);
-  glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
-  glLightfv(GL_LIGHT0, GL_SPECULAR, specular);
-  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, no_ambient);
-  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
-  glEnable(GL_LIGHT0);
+  gl().glLightfv(GL_LIGHT0, GL_POSITION, direction);
+  gl().glLightfv(GL_LIGHT0, GL_AMBIENT, ambient);
+  gl().glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
+  gl().glLightfv(GL_LIGHT0, GL_SPECULAR, specular);
+  gl().glLightModelfv(GL_LIGHT_MODEL_AMBIENT, no_ambient);
+  gl().glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+  gl().glEnable(GL_LIGHT0);
   const GLfloat material_specular[] = {0.25f, 0.25f, 0.25f, 1.0f};
-  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, material_specular);
-  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 32.0f);
-  glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
-  glEnable(GL_COLOR_MATERIAL);
-  glEnable(GL_NORMALIZE);
-  glShadeModel(GL_SMOOTH);
+  gl().glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, material_specular);
+  gl().glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 32.0f);
+  gl().glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+  gl().glEnable(GL_COLOR_MATERIAL);
+  gl().glEnable(GL_NORMALIZE);
+  gl().glShadeModel(GL_SMOOTH);
 }
 
 void draw_opaque(const Scene& scene, bool over_translucent) {
-  glEnable(GL_LIGHTING);
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_NORMAL_ARRAY);
+  gl().glEnable(GL_LIGHTING);
+  gl().glEnableClientState(GL_VERTEX_ARRAY);
+  gl().glEnableClientState(GL_NORMAL_ARRAY);
   for (const Mesh& mesh : scene.meshes) {
     if (mesh.translucent() || mesh.over_translucent != over_translucent || mesh.positions.empty())
       continue;
-    glColor4f(mesh.colour.r, mesh.colour.g, mesh.colour.b, mesh.colour.a);
-    glVertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
-    glNormalPointer(GL_FLOAT, 0, mesh.normals.data());
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(mesh.positions.size()));
+    gl().glColor4f(mesh.colour.r, mesh.colour.g, mesh.colour.b, mesh.colour.a);
+    gl().glVertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
+    gl().glNormalPointer(GL_FLOAT, 0, mesh.normals.data());
+    gl().glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(mesh.positions.size()));
   }
-  glDisableClientState(GL_NORMAL_ARRAY);
-  glDisableClientState(GL_VERTEX_ARRAY);
+  gl().glDisableClientState(GL_NORMAL_ARRAY);
+  gl().glDisableClientState(GL_VERTEX_ARRAY);
 }
 
 void draw_lines(const Scene& scene, int supersample) {
-  glDisable(GL_LIGHTING);
+  gl().glDisable(GL_LIGHTING);
   // Supersampling smooths lines already; GL smoothing only when it is the sole anti-aliasing.
-  if (supersample == 1) glEnable(GL_LINE_SMOOTH);
-  glEnableClientState(GL_VERTEX_ARRAY);
+  if (supersample == 1) gl().glEnable(GL_LINE_SMOOTH);
+  gl().glEnableClientState(GL_VERTEX_ARRAY);
   for (const auto& line : scene.lines) {
     if (line.points.size() < 2) continue;
-    glLineWidth(line.width_px * static_cast<float>(supersample));
-    glColor4f(line.colour.r, line.colour.g, line.colour.b, line.colour.a);
-    glVertexPointer(3, GL_FLOAT, 0, line.points.data());
-    glDrawArrays(line.segments ? GL_LINES : GL_LINE_STRIP, 0,
-                 static_cast<GLsizei>(line.points.size()));
+    gl().glLineWidth(line.width_px * static_cast<float>(supersample));
+    gl().glColor4f(line.colour.r, line.colour.g, line.colour.b, line.colour.a);
+    gl().glVertexPointer(3, GL_FLOAT, 0, line.points.data());
+    gl().glDrawArrays(line.segments ? GL_LINES : GL_LINE_STRIP, 0,
+                      static_cast<GLsizei>(line.points.size()));
   }
-  glDisableClientState(GL_VERTEX_ARRAY);
-  glDisable(GL_LINE_SMOOTH);
+  gl().glDisableClientState(GL_VERTEX_ARRAY);
+  gl().glDisable(GL_LINE_SMOOTH);
 }
 
 struct Vertex {
@@ -106,19 +105,19 @@ void draw_translucent(const Scene& scene) {
           {t.mesh->positions[t.first + v], t.mesh->normals[t.first + v], t.mesh->colour});
     }
   }
-  glEnable(GL_LIGHTING);
-  glDepthMask(GL_FALSE);
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_NORMAL_ARRAY);
-  glEnableClientState(GL_COLOR_ARRAY);
-  glVertexPointer(3, GL_FLOAT, sizeof(Vertex), vertices.front().position.data());
-  glNormalPointer(GL_FLOAT, sizeof(Vertex), vertices.front().normal.data());
-  glColorPointer(4, GL_FLOAT, sizeof(Vertex), &vertices.front().colour.r);
-  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size()));
-  glDisableClientState(GL_COLOR_ARRAY);
-  glDisableClientState(GL_NORMAL_ARRAY);
-  glDisableClientState(GL_VERTEX_ARRAY);
-  glDepthMask(GL_TRUE);
+  gl().glEnable(GL_LIGHTING);
+  gl().glDepthMask(GL_FALSE);
+  gl().glEnableClientState(GL_VERTEX_ARRAY);
+  gl().glEnableClientState(GL_NORMAL_ARRAY);
+  gl().glEnableClientState(GL_COLOR_ARRAY);
+  gl().glVertexPointer(3, GL_FLOAT, sizeof(Vertex), vertices.front().position.data());
+  gl().glNormalPointer(GL_FLOAT, sizeof(Vertex), vertices.front().normal.data());
+  gl().glColorPointer(4, GL_FLOAT, sizeof(Vertex), &vertices.front().colour.r);
+  gl().glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size()));
+  gl().glDisableClientState(GL_COLOR_ARRAY);
+  gl().glDisableClientState(GL_NORMAL_ARRAY);
+  gl().glDisableClientState(GL_VERTEX_ARRAY);
+  gl().glDepthMask(GL_TRUE);
 }
 
 }  // namespace
@@ -126,32 +125,32 @@ void draw_translucent(const Scene& scene) {
 void draw_world(const Scene& scene, int supersample) {
   const int width = scene.width_px * supersample;
   const int height = scene.height_px * supersample;
-  glViewport(0, 0, width, height);
-  glClearColor(scene.background.r, scene.background.g, scene.background.b, 1.0f);
-  glClearDepth(1.0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LEQUAL);
-  glDisable(GL_CULL_FACE);
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  gl().glViewport(0, 0, width, height);
+  gl().glClearColor(scene.background.r, scene.background.g, scene.background.b, 1.0f);
+  gl().glClearDepth(1.0);
+  gl().glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl().glEnable(GL_DEPTH_TEST);
+  gl().glDepthFunc(GL_LEQUAL);
+  gl().glDisable(GL_CULL_FACE);
+  gl().glEnable(GL_BLEND);
+  gl().glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   // Fills sit a hair behind lines drawn on them (grid on the ground, circles on the slices).
-  glEnable(GL_POLYGON_OFFSET_FILL);
-  glPolygonOffset(1.0f, 2.0f);
+  gl().glEnable(GL_POLYGON_OFFSET_FILL);
+  gl().glPolygonOffset(1.0f, 2.0f);
 
-  glMatrixMode(GL_PROJECTION);
+  gl().glMatrixMode(GL_PROJECTION);
   const Eigen::Matrix4f projection =
       scene.camera.projection(static_cast<float>(width) / static_cast<float>(height));
-  glLoadMatrixf(projection.data());
+  gl().glLoadMatrixf(projection.data());
   set_lighting();
   const Eigen::Matrix4f view = scene.camera.view();
-  glLoadMatrixf(view.data());
+  gl().glLoadMatrixf(view.data());
 
   draw_opaque(scene, false);
   draw_lines(scene, supersample);
   draw_translucent(scene);
   draw_opaque(scene, true);
-  glDisable(GL_POLYGON_OFFSET_FILL);
+  gl().glDisable(GL_POLYGON_OFFSET_FILL);
 }
 
 }  // namespace vochart::render3d

@@ -1,5 +1,3 @@
-#include <GL/gl.h>
-
 #include <string>
 
 #include "gl_passes.hpp"

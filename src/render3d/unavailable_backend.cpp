@@ -6,6 +6,10 @@
 
 namespace vochart::render3d {
 
+bool is_available() { return false; }
+
+void require_available() { throw InputError(kUnavailableMessage); }
+
 std::unique_ptr<GlContext> create_offscreen_context(int, int) {
   throw InputError(kUnavailableMessage);
 }

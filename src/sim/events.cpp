@@ -17,8 +17,7 @@ struct Span {
 // at a cone edge makes one episode, not hundreds.
 // A template, not std::function: it is called for every recorded instant of every target.
 template <class Flag>
-std::vector<Span> debounced_spans(const std::vector<Instant>& instants, const Flag& flag,
-                                  double gap_s) {
+std::vector<Span> debounced_spans(const InstantHistory& instants, const Flag& flag, double gap_s) {
   std::vector<Span> spans;
   for (std::size_t k = 0; k < instants.size(); ++k) {
     if (!flag(k)) continue;

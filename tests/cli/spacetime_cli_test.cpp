@@ -88,3 +88,27 @@ TEST_CASE(
   }
   fs::remove_all(dir);
 }
+
+TEST_CASE("only a command that draws the 3D view loads the GL library", "[cli][spacetime]") {
+  const fs::path dir = fresh_dir("spacetime-lazy-gl");
+  // The dynamic loader's own record of the libraries a process opens.
+  const auto libraries_opened = [&](const std::string& args) {
+    const std::string cmd = "cd '" + dir.string() + "' && LD_DEBUG=files '" + binary() + "' " +
+                            args + " >/dev/null 2>'" + (dir / "loader.txt").string() + "'";
+    const int status = std::system(cmd.c_str());
+    INFO(args);
+    CHECK(WIFEXITED(status));
+    return slurp(dir / "loader.txt");
+  };
+  const std::string scenario = scenario_path("tian2015-scenario1.yaml");
+  const std::string validate = libraries_opened("validate " + scenario);
+  REQUIRE(validate.find("libcairo") != std::string::npos);  // the record lists what is linked
+  CHECK(validate.find("libOSMesa") == std::string::npos);
+  CHECK(libraries_opened("render " + scenario + " --format svg -o out").find("libOSMesa") ==
+        std::string::npos);
+  const std::string spacetime = libraries_opened(
+      "render " + scenario + " --spacetime --spacetime-size 200x150 --format svg -o out");
+  if (spacetime.find("without OSMesa") != std::string::npos) return;  // a build without GL
+  CHECK(spacetime.find("libOSMesa") != std::string::npos);
+  fs::remove_all(dir);
+}

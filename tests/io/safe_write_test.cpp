@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -228,6 +229,48 @@ TEST_CASE("a staged folder replaces the old one whole, or not at all", "[io][saf
     fs::remove_all(dir);
   }
   io::testing::force_two_renames(false);
+}
+
+namespace {
+
+std::atomic<int> g_file_syncs{0}, g_folder_syncs{0};
+
+void count_syncs(const char* step) {
+  if (std::string_view(step) == "file-synced") ++g_file_syncs;
+  if (std::string_view(step) == "folder-synced") ++g_folder_syncs;
+}
+
+}  // namespace
+
+TEST_CASE("files of a staged folder are synced once, at the commit; other files each",
+          "[io][safe-write][staged]") {
+  const fs::path dir = fresh("sync-once");
+  g_file_syncs = 0;
+  g_folder_syncs = 0;
+  io::testing::set_fault_hook(count_syncs);
+  {
+    io::StagedFolder s(dir / "report");
+    for (const char* name : {"a.txt", "b.txt", "frames/0001.png"})
+      io::write_file_atomic(s.path() / name, name);
+    CHECK(g_file_syncs == 0);
+    io::write_file_atomic(dir / "index.html", "beside");  // not in the staging folder
+    CHECK(g_file_syncs == 1);
+    CHECK(g_folder_syncs == 0);
+    s.commit();
+    CHECK(g_folder_syncs == 1);
+  }
+  // Committed, the folder is an ordinary one again: a file written into it is synced itself.
+  io::write_file_atomic(dir / "report/c.txt", "after");
+  CHECK(g_file_syncs == 2);
+  {
+    io::StagedFolder abandoned(dir / "other");
+    io::write_file_atomic(abandoned.path() / "a.txt", "never shown");
+  }
+  CHECK(g_folder_syncs == 1);  // a folder never committed is not synced
+  io::testing::set_fault_hook(nullptr);
+  CHECK(slurp(dir / "report/a.txt") == "a.txt");
+  CHECK(slurp(dir / "report/frames/0001.png") == "frames/0001.png");
+  fs::remove_all(dir);
 }
 
 TEST_CASE("a staged folder never replaces or writes through a symbolic link",

@@ -16,10 +16,14 @@ inline constexpr bool kHasOsmesa = true;
 inline constexpr bool kHasOsmesa = false;
 #endif
 
-/// Whether this build can draw the 3D space-time view.
-constexpr bool is_available() { return kHasOsmesa; }
+/// Whether this process can draw the 3D space-time view: the build has the GL backend and
+/// libOSMesa loads (it is loaded by the first call, not at start-up).
+bool is_available();
+/// Returns when is_available(); else throws InputError saying why (no GL backend in the build,
+/// or why libOSMesa would not load).
+void require_available();
 
-/// The message every entry point throws (as InputError) when the build has no GL.
+/// What require_available() throws when the build has no GL.
 inline constexpr const char* kUnavailableMessage =
     "the 3D space-time view is unavailable: vochart was built without OSMesa";
 

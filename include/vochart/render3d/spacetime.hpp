@@ -1,7 +1,7 @@
 #pragma once
 // Entry points for the CLI (`vochart render --spacetime`) and the HTML report: one run in, one
-// space-time figure out. All throw InputError with kUnavailableMessage when is_available() is
-// false, and InputError for bad options.
+// space-time figure out. All throw InputError saying why when is_available() is false, and
+// InputError for bad options.
 
 #include <string>
 
@@ -13,6 +13,10 @@
 #include "vochart/sim/result.hpp"
 
 namespace vochart::render3d {
+
+/// Loads the GL library and makes the context for views of these options' size, as the first
+/// view would; for a batch to start it early. Throws as the views would.
+void prepare_spacetime(const scene3d::SpacetimeOptions& options);
 
 /// The figure as pixels (options.width_px × options.height_px) in the colours of `palette`.
 image::Raster render_spacetime_image(const SimResult& result,

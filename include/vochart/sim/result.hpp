@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "vochart/avoidance/decision.hpp"
+#include "vochart/core/huge_pages.hpp"
 #include "vochart/model/ship_model.hpp"
 #include "vochart/sim/colreg_record.hpp"
 #include "vochart/sim/outcome.hpp"
@@ -31,6 +32,8 @@ struct Instant {
   std::vector<TargetState> targets;
   Decision decision;
 };
+
+using InstantHistory = std::vector<Instant, HugePageAllocator<Instant>>;
 
 enum class EventKind {
   ManoeuvreStart,
@@ -97,8 +100,9 @@ struct SimResult {
   Scenario scenario;
   /// Recorded control instants in time order: every one by default (t = k·Δc), else every
   /// SimOptions::record_interval_s; the last instant of the run is always among them (unless
-  /// SimOptions::record_instants is false: then none is).
-  std::vector<Instant> instants;
+  /// SimOptions::record_instants is false: then none is). Tens of megabytes for a long run,
+  /// hence huge pages.
+  InstantHistory instants;
   std::vector<Event> events;  ///< sorted by time
   std::vector<ManoeuvreEpisode> manoeuvres;
   std::vector<TargetOutcome> outcomes;  ///< per target
