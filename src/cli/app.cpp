@@ -19,12 +19,17 @@ int run(int argc, char** argv) {
   CLI::App app{
       "vochart: velocity-obstacle ship encounters as ECDIS-like figures and reports.\n"
       "With no arguments: reports for every embedded scenario (the paper's two and the Imazu "
-      "set)\nin output/, with output/index.html."};
+      "set)\nin output/ (or -o DIR), with output/index.html."};
   app.set_version_flag("--version", std::string("vochart ") + pipeline::tool_version());
   app.footer(
       "Exit codes: 0 done; 1 an outcome check failed (--check); 2 usage or input error (a bad\n"
       "option or scenario file: nothing is written); 3 internal error (a bug in vochart).");
   app.require_subcommand(0, 1);
+  std::filesystem::path default_output = "output";
+  CLI::Option* default_output_option = app.add_option(
+      "-o,--output", default_output,
+      "With no subcommand: the folder of the reports (default: output). A subcommand takes its "
+      "own -o, after its name");
 
   SimulateOptions simulate_options;
   auto* simulate_cmd = add_simulate_subcommand(app, simulate_options);
@@ -56,6 +61,13 @@ int run(int argc, char** argv) {
     return kExitUsage;
   }
 
+  if (default_output_option->count() > 0 && !app.get_subcommands().empty()) {
+    std::cerr << "vochart: error: -o before " << app.get_subcommands().front()->get_name()
+              << " names the folder of the default job; put it after the subcommand (see "
+                 "vochart --help)\n";
+    return kExitUsage;
+  }
+
   try {
     if (simulate_cmd->parsed()) return run_simulate(simulate_options);
     if (validate_cmd->parsed()) return run_validate(validate_options);
@@ -66,7 +78,7 @@ int run(int argc, char** argv) {
     if (generate_cmd->parsed()) return run_generate(generate_options);
     if (sweep_cmd->parsed()) return run_sweep(sweep_options);
     if (merge_cmd->parsed()) return run_merge(merge_options);
-    return run_default();
+    return run_default(default_output);
   } catch (const InputErrors& e) {
     for (const std::string& line : e.lines()) std::cerr << "vochart: error: " << line << "\n";
     std::cerr << "vochart: error: " << e.what() << "\n";

@@ -121,6 +121,10 @@ int run_report(const ReportOptions& o) {
 
 int run_batch(const ReportOptions& o) { return batch(o.inputs.load(), o); }
 
-int run_default() { return batch(pipeline::load_embedded(), ReportOptions{}); }
+int run_default(const std::filesystem::path& output_dir) {
+  ReportOptions o;
+  o.output_dir = output_dir;
+  return batch(pipeline::load_embedded(), o);
+}
 
 }  // namespace vochart::cli

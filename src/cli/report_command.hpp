@@ -37,7 +37,7 @@ int run_report(const ReportOptions& options);
 /// The same for every scenario in parallel, then DIR/index.html, summary.json and junit.xml.
 int run_batch(const ReportOptions& options);
 
-/// The batch of every embedded scenario into output/ (`vochart` with no arguments).
-int run_default();
+/// The batch of every embedded scenario into `output_dir` (`vochart [-o DIR]`).
+int run_default(const std::filesystem::path& output_dir);
 
 }  // namespace vochart::cli

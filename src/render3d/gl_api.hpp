@@ -6,18 +6,19 @@
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 
-// Every entry point used, once: the table's members and its loader are made from this list.
-#define VOCHART_GL_ENTRY_POINTS(X)                                                                 \
-  X(OSMesaCreateContextExt)                                                                        \
-  X(OSMesaDestroyContext)                                                                          \
-  X(OSMesaGetCurrentContext)                                                                       \
-  X(OSMesaGetIntegerv) X(OSMesaMakeCurrent) X(glBlendFunc) X(glClear) X(glClearColor)              \
-      X(glClearDepth) X(glColor4f) X(glColorMaterial) X(glColorPointer) X(glDepthFunc)             \
-          X(glDepthMask) X(glDisable) X(glDisableClientState) X(glDrawArrays) X(glEnable)          \
-              X(glEnableClientState) X(glFinish) X(glGetString) X(glLightModelfv) X(glLightModeli) \
-                  X(glLightfv) X(glLineWidth) X(glLoadIdentity) X(glLoadMatrixf) X(glMaterialf)    \
-                      X(glMaterialfv) X(glMatrixMode) X(glNormalPointer) X(glPolygonOffset)        \
-                          X(glShadeModel) X(glVertexPointer) X(glViewport)
+// Every entry point used, once: the table's members and its loader are made from this list
+// (kept out of clang-format, which re-indents a macro of this shape on every run).
+// clang-format off
+#define VOCHART_GL_ENTRY_POINTS(X) \
+  X(OSMesaCreateContextExt) X(OSMesaDestroyContext) X(OSMesaGetCurrentContext) \
+  X(OSMesaGetIntegerv) X(OSMesaMakeCurrent) X(glBlendFunc) X(glClear) X(glClearColor) \
+  X(glClearDepth) X(glColor4f) X(glColorMaterial) X(glColorPointer) X(glDepthFunc) \
+  X(glDepthMask) X(glDisable) X(glDisableClientState) X(glDrawArrays) X(glEnable) \
+  X(glEnableClientState) X(glFinish) X(glGetString) X(glLightModelfv) X(glLightModeli) \
+  X(glLightfv) X(glLineWidth) X(glLoadIdentity) X(glLoadMatrixf) X(glMaterialf) X(glMaterialfv) \
+  X(glMatrixMode) X(glNormalPointer) X(glPolygonOffset) X(glShadeModel) X(glVertexPointer) \
+  X(glViewport)
+// clang-format on
 
 namespace vochart::render3d {
 

@@ -48,6 +48,25 @@ TEST_CASE("with no arguments vochart reports every embedded scenario into output
   fs::remove_all(dir);
 }
 
+TEST_CASE("the default job writes where -o says; -o before a subcommand is refused", "[cli]") {
+  const fs::path dir = fresh_dir("default-output");
+  {
+    std::ofstream taken(dir / "taken");  // a file where the folder would go: the job says so
+  }
+  const Run file = run_vochart("-o taken", dir);
+  CHECK(file.exit_code == 2);
+  CHECK(file.err == "vochart: error: taken: cannot create folder: Not a directory\n");
+  CHECK_FALSE(fs::exists(dir / "output"));
+  const Run misplaced = run_vochart("-o x report " + scenario("tian2015-scenario1.yaml"), dir);
+  CHECK(misplaced.exit_code == 2);
+  CHECK(misplaced.err ==
+        "vochart: error: -o before report names the folder of the default job; put it after the "
+        "subcommand (see vochart --help)\n");
+  CHECK_FALSE(fs::exists(dir / "x"));
+  CHECK_FALSE(fs::exists(dir / "output"));
+  fs::remove_all(dir);
+}
+
 TEST_CASE("simulate writes into -o and the seed option changes the run", "[cli]") {
   const fs::path dir = fresh_dir("seed");
   REQUIRE(run_vochart("simulate " + scenario("tian2015-scenario1.yaml") + " -o a", dir).exit_code ==
