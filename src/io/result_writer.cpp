@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "colreg_json.hpp"
@@ -16,11 +17,6 @@ namespace vochart::io {
 namespace {
 
 using nlohmann::ordered_json;
-
-std::string number(double x, int decimals) {
-  const double r = rounded(x, decimals);
-  return fmt::format("{:.{}f}", r, decimals);
-}
 
 // The route's waypoints ([] for the line of the initial course).
 ordered_json route_json(const std::vector<Eigen::Vector2d>& route_m) {
@@ -124,25 +120,51 @@ std::string trajectory_csv(const SimResult& r) {
   out += "\n";
   const auto every =
       static_cast<std::size_t>(std::lround(s.output_interval_s / s.control_period_s));
+  // Every field is formatted straight into one buffer: a 75-minute run has 4500 rows of up to
+  // 40 numbers, and a string per number cost more than the formatting.
+  out.reserve(out.size() + (r.instants.size() / every + 1) * (90 + 90 * s.targets.size()));
+  fmt::memory_buffer buf;
+  const auto put = [&buf](double x, int decimals) {
+    fmt::format_to(std::back_inserter(buf), ",{:.{}f}", rounded(x, decimals), decimals);
+  };
+  const auto put_text = [&buf](std::string_view text) {
+    buf.push_back(',');
+    buf.append(text);
+  };
   for (std::size_t k = 0; k < r.instants.size(); k += every) {
     const Instant& in = r.instants[k];
     const Decision& d = in.decision;
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}", number(in.t_s, 2),
-                       number(in.own.x_m, 3), number(in.own.y_m, 3), number(in.own.course_deg, 4),
-                       number(in.own.yaw_rate_dps, 4), number(in.own.rudder_deg, 4),
-                       number(in.demanded_rudder_deg, 4), number(d.demanded_course_deg, 4),
-                       d.acting ? 1 : 0, d.admissible_empty ? 1 : 0, number(in.cross_track_m, 3),
-                       binding_rule_name(d.rule));
+    buf.clear();
+    fmt::format_to(std::back_inserter(buf), "{:.{}f}", rounded(in.t_s, 2), 2);
+    put(in.own.x_m, 3);
+    put(in.own.y_m, 3);
+    put(in.own.course_deg, 4);
+    put(in.own.yaw_rate_dps, 4);
+    put(in.own.rudder_deg, 4);
+    put(in.demanded_rudder_deg, 4);
+    put(d.demanded_course_deg, 4);
+    put_text(d.acting ? "1" : "0");
+    put_text(d.admissible_empty ? "1" : "0");
+    put(in.cross_track_m, 3);
+    put_text(binding_rule_name(d.rule));
     for (std::size_t i = 0; i < in.targets.size(); ++i) {
       const TargetAssessment& a = d.targets[i];
-      out +=
-          fmt::format(",{},{},{},{},{},{},{},{},{}", number(in.targets[i].position_m.x(), 3),
-                      number(in.targets[i].position_m.y(), 3), number(in.targets[i].course_deg, 4),
-                      number(a.range_m, 3), number(a.bearing_deg, 4),
-                      a.cpa.defined ? number(a.cpa.tcpa_s, 3) : std::string(),
-                      number(a.cpa.dcpa_m, 3), a.conflict ? 1 : 0, held_encounter(r, i, k));
+      put(in.targets[i].position_m.x(), 3);
+      put(in.targets[i].position_m.y(), 3);
+      put(in.targets[i].course_deg, 4);
+      put(a.range_m, 3);
+      put(a.bearing_deg, 4);
+      if (a.cpa.defined) {
+        put(a.cpa.tcpa_s, 3);
+      } else {
+        buf.push_back(',');
+      }
+      put(a.cpa.dcpa_m, 3);
+      put_text(a.conflict ? "1" : "0");
+      put_text(held_encounter(r, i, k));
     }
-    out += "\n";
+    buf.push_back('\n');
+    out.append(buf.data(), buf.size());
   }
   return out;
 }
