@@ -39,6 +39,9 @@ struct TargetMemory {
   // as long as the run lasts). It no longer holds the own ship off its route; the return keeps
   // clear of it as of a ship overtaken and passed.
   bool kept_clear = false;
+  // When kept_clear: the courses on which the return would start a new risk with it, as worked
+  // out at this instant for the test (the return keeps clear of exactly these).
+  CourseSet kept_clear_courses{};
   EncounterType met = EncounterType::None;  // the type of the last encounter with it
 };
 
@@ -327,10 +330,13 @@ std::vector<Constraint> ColregPolicy::return_constraints(
     // action at once (Rule 17(a)(ii)'s time or range), so that a ship running beside does not
     // hold it off its route for good.
     const bool overtaken = m.met == EncounterType::OvertakingGiveWay;
-    const CourseSet courses = return_detail::no_return_courses(
-        targets[i], own, colreg_, held && m.opening,
-        overtaken ? colreg_.risk_range_m : colreg_.stand_on_action_range_m,
-        overtaken ? colreg_.risk_tcpa_s : colreg_.stand_on_action_tcpa_s);
+    // A ship kept clear of is one being overtaken, held and not opening: its set is the test's.
+    const CourseSet courses =
+        m.kept_clear ? m.kept_clear_courses
+                     : return_detail::no_return_courses(
+                           targets[i], own, colreg_, held && m.opening,
+                           overtaken ? colreg_.risk_range_m : colreg_.stand_on_action_range_m,
+                           overtaken ? colreg_.risk_tcpa_s : colreg_.stand_on_action_tcpa_s);
     for (const CourseArc& arc : courses.arcs()) out.push_back({arc, i, BindingRule::Safety});
   }
   return out;
@@ -379,11 +385,13 @@ Decision ColregPolicy::decide(double t_s, const OwnView& own, std::span<const Ta
   bool encounter_active = false;
   for (std::size_t i = 0; i < targets.size(); ++i) {
     TargetMemory& m = memory_[i];
-    m.kept_clear = m.tracker.type() == EncounterType::OvertakingGiveWay && !m.opening &&
-                   clear_of_route(targets[i]) &&
-                   !return_detail::no_return_courses(targets[i], own, colreg_, false,
-                                                     colreg_.risk_range_m, colreg_.risk_tcpa_s)
-                        .contains(route_course);
+    m.kept_clear = false;
+    if (m.tracker.type() == EncounterType::OvertakingGiveWay && !m.opening &&
+        clear_of_route(targets[i])) {
+      m.kept_clear_courses = return_detail::no_return_courses(
+          targets[i], own, colreg_, false, colreg_.risk_range_m, colreg_.risk_tcpa_s);
+      m.kept_clear = !m.kept_clear_courses.contains(route_course);
+    }
     encounter_active |= binding_encounter(i) && !m.kept_clear;
   }
   const double margin = settings_.margin_deg;

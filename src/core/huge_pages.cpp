@@ -42,7 +42,10 @@ class Kept {
     return p;
   }
   void keep(Block block) {
+    // Room for every block that can be dropped, made first: once `block` is listed, nothing may
+    // throw (the caller would free it while it is still listed).
     std::vector<void*> dropped;
+    dropped.reserve(kKeptBlocks + 1);
     {
       const std::lock_guard lock(mutex_);
       blocks_.push_back(block);
@@ -93,6 +96,8 @@ void free_huge_pages(void* p, std::size_t bytes) noexcept {
     std::free(p);
     return;
   }
+  // A block taken for a smaller request is remembered at that request's size: never more than
+  // it holds.
   try {
     kept().keep({p, rounded(bytes)});
   } catch (...) {  // no room to remember it: give it back

@@ -97,7 +97,9 @@ namespace {
 class ThreadCanvas {
  public:
   cairo_surface_t* surface(int width, int height) {
-    if (surface_ && width == width_ && height == height_) return surface_.get();
+    if (surface_ && cairo_image_surface_get_width(surface_.get()) == width &&
+        cairo_image_surface_get_height(surface_.get()) == height)
+      return surface_.get();
     surface_.reset();
     const int stride = cairo_format_stride_for_width(CAIRO_FORMAT_RGB24, width);
     check_status(stride > 0 ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_INVALID_STRIDE,
@@ -106,15 +108,12 @@ class ThreadCanvas {
     surface_.reset(cairo_image_surface_create_for_data(pixels_.resize(bytes).data(),
                                                        CAIRO_FORMAT_RGB24, width, height, stride));
     check_status(cairo_surface_status(surface_.get()), "cannot create a raster surface");
-    width_ = width;
-    height_ = height;
     return surface_.get();
   }
 
  private:
   image::LargeBuffer pixels_;
   Surface surface_;
-  int width_ = 0, height_ = 0;
 };
 
 image::ImageView paint_image(const chart::DisplayList& list, const chart::Palette& palette,

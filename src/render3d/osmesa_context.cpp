@@ -1,6 +1,5 @@
 // The OSMesa implementation of GlContext: Mesa renders (llvmpipe here) into a buffer we own.
 #include <string>
-#include <vector>
 
 #include "gl_api.hpp"
 #include "vochart/core/errors.hpp"
