@@ -158,9 +158,14 @@ void ColregPolicy::assess_all(double t_s, const OwnView& own, std::span<const Ta
   for (std::size_t i = 0; i < targets.size(); ++i) {
     const TargetView& tv = targets[i];
     TargetMemory& m = memory_[i];
+    // Assessed first: the tracker takes the assessment's range and CPA, not computing them again.
+    TargetAssessment a =
+        decision_detail::assess(tv, own, own_velocity, tv.radius_m * scale, options);
     const EncounterUpdate u =
-        m.tracker.update(t_s, {own.position_m, own.course_deg, own.speed_mps, tv.position_m,
-                               tv.velocity_mps, tv.course_deg, tv.radius_m, tv.is_static});
+        m.tracker.update(t_s,
+                         {own.position_m, own.course_deg, own.speed_mps, tv.position_m,
+                          tv.velocity_mps, tv.course_deg, tv.radius_m, tv.is_static},
+                         a.range_m, a.cpa);
     if (u.fixed) {
       m.course_at_fix_deg = tv.course_deg;
       m.own_course_at_fix_deg = own.course_deg;  // the heading: the review measures from it
@@ -187,8 +192,6 @@ void ColregPolicy::assess_all(double t_s, const OwnView& own, std::span<const Ta
       }
     }
 
-    TargetAssessment a =
-        decision_detail::assess(tv, own, own_velocity, tv.radius_m * scale, options);
     const bool safety_only = tv.is_static || type == EncounterType::None || m.opening;
     if (safety_only) {
       // A hazard, a ship in no encounter or one past and opening: safety only, within the range

@@ -105,8 +105,17 @@ EncounterType classify_sector(const EncounterGeometry& g, const ColregSettings& 
 }
 
 EncounterUpdate EncounterTracker::update(double t_s, const EncounterObservation& observation) {
+  const EncounterGeometry g = range_and_cpa(observation);
+  return update(t_s, observation, g.range_m, g.cpa);
+}
+
+EncounterUpdate EncounterTracker::update(double t_s, const EncounterObservation& observation,
+                                         double range_m, const ClosestApproach& cpa) {
   EncounterUpdate u;
-  u.geometry = range_and_cpa(observation);
+  u.geometry.range_m = range_m;
+  u.geometry.relative_bearing_deg = u.geometry.aspect_deg =
+      std::numeric_limits<double>::quiet_NaN();
+  u.geometry.cpa = cpa;
   if (observation.is_static) return u;
   EncounterGeometry& g = u.geometry;
   if (type_ == EncounterType::None) {

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "colreg_json.hpp"
+#include "fixed_decimals.hpp"
 #include "json_numbers.hpp"
 #include "vochart/avoidance/policy.hpp"
 #include "vochart/core/errors.hpp"
@@ -125,7 +126,8 @@ std::string trajectory_csv(const SimResult& r) {
   out.reserve(out.size() + (r.instants.size() / every + 1) * (90 + 90 * s.targets.size()));
   fmt::memory_buffer buf;
   const auto put = [&buf](double x, int decimals) {
-    fmt::format_to(std::back_inserter(buf), ",{:.{}f}", rounded(x, decimals), decimals);
+    buf.push_back(',');
+    append_fixed(buf, x, decimals);
   };
   const auto put_text = [&buf](std::string_view text) {
     buf.push_back(',');
@@ -135,7 +137,7 @@ std::string trajectory_csv(const SimResult& r) {
     const Instant& in = r.instants[k];
     const Decision& d = in.decision;
     buf.clear();
-    fmt::format_to(std::back_inserter(buf), "{:.{}f}", rounded(in.t_s, 2), 2);
+    append_fixed(buf, in.t_s, 2);
     put(in.own.x_m, 3);
     put(in.own.y_m, 3);
     put(in.own.course_deg, 4);

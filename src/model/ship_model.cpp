@@ -23,31 +23,22 @@ const std::array<ShipModel, 1>& presets() {
   return all;
 }
 
-// The integrated state: the own ship's plus its heading as a unit vector (cos ψ, sin ψ), which
-// turns with ψ̇ like any other state. Positions then need no cos/sin per RK4 stage; the vector
-// is set afresh from ψ at the start of every run of steps, so it cannot drift.
-struct Integrated {
-  double x, y, cos_course, sin_course, course, yaw_rate, rudder;
-};
+using Integrated = Rk4Run::Integrated;
+using StepConstants = Rk4Run::Constants;
 
-// What a run of steps shares: the reciprocals of the time constants (a multiply instead of a
-// division in every stage, which sits on the stages' dependency chain) and the step fractions.
-struct StepConstants {
-  double gain, inv_nomoto_s, inv_steering_s, rate_limit_dps, rudder_limit_deg, speed, demanded;
-  double h, half_h, sixth_h;
-
-  StepConstants(const ShipDynamics& d, double speed_mps, double demanded_rudder_deg, double step_s)
-      : gain(d.nomoto_gain_per_s),
-        inv_nomoto_s(1.0 / d.nomoto_time_constant_s),
-        inv_steering_s(1.0 / d.steering_time_constant_s),
-        rate_limit_dps(d.rudder_rate_limit_dps),
-        rudder_limit_deg(d.rudder_limit_deg),
-        speed(speed_mps),
-        demanded(demanded_rudder_deg),
-        h(step_s),
-        half_h(step_s / 2),
-        sixth_h(step_s / 6) {}
-};
+StepConstants step_constants(const ShipDynamics& d, double speed_mps, double demanded_rudder_deg,
+                             double step_s) {
+  return {d.nomoto_gain_per_s,
+          1.0 / d.nomoto_time_constant_s,
+          1.0 / d.steering_time_constant_s,
+          d.rudder_rate_limit_dps,
+          d.rudder_limit_deg,
+          speed_mps,
+          demanded_rudder_deg,
+          step_s,
+          step_s / 2,
+          step_s / 6};
+}
 
 Integrated rates(const Integrated& s, const StepConstants& k) {
   const double turn_rad_s = deg_to_rad(s.yaw_rate);
@@ -90,6 +81,7 @@ Integrated rk4_step(const Integrated& s, const StepConstants& k) {
   return next;
 }
 
+// The heading vector is set afresh from ψ at the start of every run of steps, so it cannot drift.
 Integrated integrated(const OwnShipState& s) {
   const double rad = deg_to_rad(s.course_deg);
   return {s.x_m, s.y_m, std::cos(rad), std::sin(rad), s.course_deg, s.yaw_rate_dps, s.rudder_deg};
@@ -116,20 +108,19 @@ std::vector<std::string> ship_model_names() {
 
 OwnShipState integrate_rk4(const OwnShipState& state, const ShipDynamics& dynamics,
                            double speed_mps, double demanded_rudder_deg, double step_s) {
-  return own_state(
-      rk4_step(integrated(state), StepConstants(dynamics, speed_mps, demanded_rudder_deg, step_s)));
+  return own_state(rk4_step(integrated(state),
+                            step_constants(dynamics, speed_mps, demanded_rudder_deg, step_s)));
 }
 
-OwnShipState integrate_rk4_steps(const OwnShipState& state, const ShipDynamics& dynamics,
-                                 double speed_mps, double demanded_rudder_deg, double step_s,
-                                 std::span<Eigen::Vector2d> positions_m) {
-  const StepConstants k(dynamics, speed_mps, demanded_rudder_deg, step_s);
-  Integrated s = integrated(state);
-  for (Eigen::Vector2d& position : positions_m) {
-    s = rk4_step(s, k);
-    position = {s.x, s.y};
-  }
-  return own_state(s);
+Rk4Run::Rk4Run(const OwnShipState& state, const ShipDynamics& dynamics, double speed_mps,
+               double demanded_rudder_deg, double step_s)
+    : s_(integrated(state)), k_(step_constants(dynamics, speed_mps, demanded_rudder_deg, step_s)) {}
+
+Eigen::Vector2d Rk4Run::step() {
+  s_ = rk4_step(s_, k_);
+  return {s_.x, s_.y};
 }
+
+OwnShipState Rk4Run::state() const { return own_state(s_); }
 
 }  // namespace vochart

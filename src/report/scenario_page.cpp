@@ -111,21 +111,26 @@ std::string data_uri(std::string_view mime, std::string_view bytes) {
   static constexpr char kAlphabet[] =
       "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string out = "data:" + std::string(mime) + ";base64,";
-  out.reserve(out.size() + (bytes.size() + 2) / 3 * 4);
+  const std::size_t head = out.size();
+  // Sized once and written through a pointer: a page embeds megabytes of figures.
+  out.resize(head + (bytes.size() + 2) / 3 * 4);
+  char* o = out.data() + head;
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(bytes[k]); };
   std::size_t i = 0;
   for (; i + 2 < bytes.size(); i += 3) {
-    const unsigned v = static_cast<unsigned char>(bytes[i]) << 16 |
-                       static_cast<unsigned char>(bytes[i + 1]) << 8 |
-                       static_cast<unsigned char>(bytes[i + 2]);
-    for (int shift : {18, 12, 6, 0}) out += kAlphabet[(v >> shift) & 63];
+    const unsigned v = byte(i) << 16 | byte(i + 1) << 8 | byte(i + 2);
+    *o++ = kAlphabet[(v >> 18) & 63];
+    *o++ = kAlphabet[(v >> 12) & 63];
+    *o++ = kAlphabet[(v >> 6) & 63];
+    *o++ = kAlphabet[v & 63];
   }
   if (i < bytes.size()) {
-    unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
-    if (i + 1 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 1]) << 8;
-    out += kAlphabet[(v >> 18) & 63];
-    out += kAlphabet[(v >> 12) & 63];
-    out += i + 1 < bytes.size() ? kAlphabet[(v >> 6) & 63] : '=';
-    out += '=';
+    unsigned v = byte(i) << 16;
+    if (i + 1 < bytes.size()) v |= byte(i + 1) << 8;
+    *o++ = kAlphabet[(v >> 18) & 63];
+    *o++ = kAlphabet[(v >> 12) & 63];
+    *o++ = i + 1 < bytes.size() ? kAlphabet[(v >> 6) & 63] : '=';
+    *o++ = '=';
   }
   return out;
 }

@@ -98,11 +98,21 @@ float SpacetimeScale::height_of(double t_s) const {
   return static_cast<float>(t_s / 60.0 * vertical_nm_per_min);
 }
 
-SpacetimeScale spacetime_scale(const SimResult& result, const SpacetimeOptions& options) {
+namespace {
+
+// The scale for a ground already worked out (a pass over every instant of the run).
+SpacetimeScale scale_for(const SimResult& result, const SpacetimeOptions& options,
+                         const GroundRect& ground) {
   if (options.vertical_nm_per_min) return {*options.vertical_nm_per_min};
   const double duration_min =
       result.instants.empty() ? 1.0 : std::max(result.instants.back().t_s / 60.0, 1e-6);
-  return {ground_rect(result).wider_side_nm() / duration_min};
+  return {ground.wider_side_nm() / duration_min};
+}
+
+}  // namespace
+
+SpacetimeScale spacetime_scale(const SimResult& result, const SpacetimeOptions& options) {
+  return scale_for(result, options, ground_rect(result));
 }
 
 GroundRect ground_rect(const SimResult& result) {
@@ -175,8 +185,8 @@ Scene build_spacetime_scene(const SimResult& result, const SpacetimeOptions& opt
   scene.title = result.scenario.title.empty() ? result.scenario.name : result.scenario.title;
   scene.ui_scale = pixel_scale(scene);
 
-  const SpacetimeScale scale = spacetime_scale(result, options);
   const GroundRect ground = ground_rect(result);
+  const SpacetimeScale scale = scale_for(result, options, ground);
   const double duration_s = result.instants.back().t_s;
   // Looking straight down, the default puts north up, as on a chart.
   const double default_azimuth_deg =

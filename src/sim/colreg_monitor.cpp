@@ -62,7 +62,11 @@ void ColregMonitor::observe_target(std::size_t i, const Instant& in, const Encou
   const ColregSettings& s = scenario_.colreg;
   Target& m = targets_[i];
   const double t = in.t_s, course = in.own.course_deg;
-  const EncounterUpdate u = m.tracker.update(t, o);
+  // The decision assessed the same positions and velocities: its range and CPA are the tracker's.
+  const std::vector<TargetAssessment>& assessed = in.decision.targets;
+  const EncounterUpdate u = i < assessed.size()
+                                ? m.tracker.update(t, o, assessed[i].range_m, assessed[i].cpa)
+                                : m.tracker.update(t, o);
 
   if (action) {
     const int turn = wrap_180(action->demanded_course_deg - course) >= 0.0 ? 1 : -1;

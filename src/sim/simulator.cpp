@@ -208,12 +208,13 @@ Instant step(const World& world, SimState& state) {
   if (state.failure) return instant;  // a failed run does not advance
 
   for (StepMinimum& m : outcome.last_interval) m = {INFINITY, instant.t_s};
-  state.own_positions_m.resize(static_cast<std::size_t>(world.substeps_per_control));
-  state.own = integrate_rk4_steps(state.own, sc.own_model.dynamics, sc.own_ship.speed_mps,
-                                  instant.demanded_rudder_deg, sc.step_s, state.own_positions_m);
+  // Each step's distances are taken as the step is made, so that they overlap the next step's
+  // arithmetic (Rk4Run).
+  Rk4Run run(state.own, sc.own_model.dynamics, sc.own_ship.speed_mps, instant.demanded_rudder_deg,
+             sc.step_s);
   for (int sub = 0; sub < world.substeps_per_control; ++sub) {
     const double t = instant.t_s + (sub + 1) * sc.step_s;
-    const Eigen::Vector2d& own_position = state.own_positions_m[static_cast<std::size_t>(sub)];
+    const Eigen::Vector2d own_position = run.step();
     for (std::size_t i = 0; i < state.targets.size(); ++i) {
       state.targets[i].advance(sc.step_s);
       const double d = (state.targets[i].position_m() - own_position).norm();
@@ -221,6 +222,7 @@ Instant step(const World& world, SimState& state) {
       if (d < outcome.last_interval[i].distance_m) outcome.last_interval[i] = {d, t};
     }
   }
+  state.own = run.state();
   ++state.control_index;
   if (const auto why = runaway(world, state))
     state.failure = NumericalFailure{state.t_s(world), *why};

@@ -177,3 +177,45 @@ TEST_CASE("a static hazard is never an encounter", "[colreg][tracker]") {
     REQUIRE(tracker.update(t, o).type == EncounterType::None);
   }
 }
+
+TEST_CASE(
+    "a tracker given the range and CPA of each observation follows the one that works them out",
+    "[colreg][tracker]") {
+  // Random straight encounters of every geometry, observed with course noise: the same updates,
+  // fixes, passes and held types whichever way the range and CPA reach the tracker.
+  const ColregSettings s;
+  std::mt19937_64 rng(20261224);
+  std::uniform_real_distribution<double> course(0.0, 360.0), speed(2.0, 12.0), offset(-9000, 9000);
+  std::normal_distribution<double> noise(0.0, 1.5);
+  int fixes = 0, passes = 0;
+  for (int run_index = 0; run_index < 150; ++run_index) {
+    const StraightRun run{Eigen::Vector2d::Zero(),
+                          {offset(rng), offset(rng)},
+                          course(rng),
+                          speed(rng),
+                          course(rng),
+                          speed(rng)};
+    EncounterTracker computing(s), given(s);
+    for (double t = 0.0; t <= 3600.0; t += 5.0) {
+      const EncounterObservation o = run.at(t, noise(rng));
+      const EncounterGeometry g = encounter_geometry(o);
+      const EncounterUpdate a = computing.update(t, o);
+      const EncounterUpdate b = given.update(t, o, g.range_m, g.cpa);
+      REQUIRE(a.type == b.type);
+      REQUIRE(a.fixed == b.fixed);
+      REQUIRE(a.passed == b.passed);
+      REQUIRE(a.passed_at_s == b.passed_at_s);
+      REQUIRE(a.geometry.range_m == b.geometry.range_m);
+      REQUIRE(a.geometry.cpa.tcpa_s == b.geometry.cpa.tcpa_s);
+      REQUIRE(a.geometry.cpa.dcpa_m == b.geometry.cpa.dcpa_m);
+      if (a.fixed) {
+        REQUIRE(a.geometry.relative_bearing_deg == b.geometry.relative_bearing_deg);
+        REQUIRE(a.geometry.aspect_deg == b.geometry.aspect_deg);
+      }
+      fixes += a.fixed;
+      passes += a.passed;
+    }
+  }
+  CHECK(fixes > 15);  // the sample holds encounters that begin and end
+  CHECK(passes > 15);
+}

@@ -71,15 +71,18 @@ TEST_CASE("a run of RK4 steps equals repeated single steps", "[model][kinematics
   const ShipModel m = *find_ship_model("tian2015");
   OwnShipState a, b;
   a.course_deg = b.course_deg = 355.0;  // the turn crosses north
-  std::vector<Eigen::Vector2d> positions(10);
   for (int control = 0; control < 50; ++control) {
-    b = integrate_rk4_steps(b, m.dynamics, 6.0, 2.0, 0.01, positions);
+    Rk4Run run(b, m.dynamics, 6.0, 2.0, 0.01);
     for (int i = 0; i < 10; ++i) {
+      const Eigen::Vector2d position = run.step();
       a = integrate_rk4(a, m.dynamics, 6.0, 2.0, 0.01);
-      REQUIRE_THAT(positions[static_cast<std::size_t>(i)].x(), WithinAbs(a.x_m, 1e-9));
-      REQUIRE_THAT(positions[static_cast<std::size_t>(i)].y(), WithinAbs(a.y_m, 1e-9));
+      REQUIRE_THAT(position.x(), WithinAbs(a.x_m, 1e-9));
+      REQUIRE_THAT(position.y(), WithinAbs(a.y_m, 1e-9));
     }
+    b = run.state();
     REQUIRE_THAT(b.course_deg, WithinAbs(a.course_deg, 1e-9));
+    REQUIRE_THAT(b.yaw_rate_dps, WithinAbs(a.yaw_rate_dps, 1e-9));
+    REQUIRE_THAT(b.rudder_deg, WithinAbs(a.rudder_deg, 1e-9));
   }
   CHECK(a.course_deg < 355.0);  // it did cross north
 }

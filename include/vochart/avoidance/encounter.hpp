@@ -85,6 +85,10 @@ class EncounterTracker {
   explicit EncounterTracker(const ColregSettings& settings) : settings_(settings) {}
 
   EncounterUpdate update(double t_s, const EncounterObservation& observation);
+  /// The same, given the range and CPA of this observation as worked out already (a decision's
+  /// assessment of the instant): they are not computed a second time.
+  EncounterUpdate update(double t_s, const EncounterObservation& observation, double range_m,
+                         const ClosestApproach& cpa);
 
   EncounterType type() const { return type_; }
   /// When the held type was fixed; nothing while no encounter is held.

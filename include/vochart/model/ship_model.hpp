@@ -7,7 +7,6 @@
 #include <Eigen/Core>
 #include <limits>
 #include <optional>
-#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -54,10 +53,34 @@ struct OwnShipState {
 OwnShipState integrate_rk4(const OwnShipState& state, const ShipDynamics& dynamics,
                            double speed_mps, double demanded_rudder_deg, double step_s);
 
-/// `positions_m.size()` RK4 steps in a row, writing the position (north, east) after each; the
-/// same numbers as repeated integrate_rk4 to rounding, with one cos/sin call for the whole run.
-OwnShipState integrate_rk4_steps(const OwnShipState& state, const ShipDynamics& dynamics,
-                                 double speed_mps, double demanded_rudder_deg, double step_s,
-                                 std::span<Eigen::Vector2d> positions_m);
+/// RK4 steps in a row at one speed and demanded rudder, taken one at a time: the same numbers as
+/// repeated integrate_rk4 to rounding, with one cos/sin call for the whole run. A caller that
+/// works on each position before the next step lets the processor overlap the two, as the
+/// steps themselves form one long chain of dependent arithmetic.
+class Rk4Run {
+ public:
+  Rk4Run(const OwnShipState& state, const ShipDynamics& dynamics, double speed_mps,
+         double demanded_rudder_deg, double step_s);
+  /// One step; the position (north, east) after it.
+  Eigen::Vector2d step();
+  /// The state after the steps taken.
+  OwnShipState state() const;
+
+  // The integrated state: the own ship's plus its heading as a unit vector (cos ψ, sin ψ),
+  // which turns with ψ̇ like any other state.
+  struct Integrated {
+    double x, y, cos_course, sin_course, course, yaw_rate, rudder;
+  };
+  // The reciprocals of the time constants (a multiply instead of a division in every stage,
+  // which sits on the stages' dependency chain) and the step fractions.
+  struct Constants {
+    double gain, inv_nomoto_s, inv_steering_s, rate_limit_dps, rudder_limit_deg, speed, demanded;
+    double h, half_h, sixth_h;
+  };
+
+ private:
+  Integrated s_;
+  Constants k_;
+};
 
 }  // namespace vochart

@@ -62,9 +62,8 @@ struct SimState {
   std::vector<TargetMotion> targets;
   OutcomeTracker outcome;
   std::optional<NumericalFailure> failure;  ///< set when the state became non-finite or ran away
-  // Scratch buffers reused every control instant (no allocation in the loop).
+  // A scratch buffer reused every control instant (no allocation in the loop).
   std::vector<TargetView> views;
-  std::vector<Eigen::Vector2d> own_positions_m;
 
   double t_s(const World& world) const { return control_index * world.scenario.control_period_s; }
 };
