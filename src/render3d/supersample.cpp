@@ -5,6 +5,10 @@
 
 #include "vochart/core/errors.hpp"
 
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 namespace vochart::render3d {
 
 namespace {
@@ -42,6 +46,64 @@ void downsample_rows(const std::uint8_t* bottom_up_rgba, image::Raster& out) {
   }
 }
 
+#if defined(__x86_64__)
+// The factor the 3D view uses, four output pixels at a time: the two source rows' eight pixels
+// widened to 16-bit lanes, summed in pairs down and across, rounded as above, packed and the
+// alpha dropped by one byte shuffle (3.8 ms for a 2560 × 1920 frame before). The 16-byte store
+// runs 4 bytes into the next pixels' place, so the loop stops two pixels before the end of the
+// row and the plain loop does the rest. The same bytes as the plain loop's.
+__attribute__((target("ssse3"))) void downsample_rows_2_ssse3(const std::uint8_t* bottom_up_rgba,
+                                                              image::Raster& out) {
+  const std::size_t width = static_cast<std::size_t>(out.width_px);
+  const std::size_t source_height = static_cast<std::size_t>(out.height_px) * 2;
+  const std::size_t source_row = width * 2 * 4;
+  const __m128i zero = _mm_setzero_si128();
+  const __m128i two = _mm_set1_epi16(2);
+  const __m128i rgb = _mm_setr_epi8(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1);
+  // Two source pixels of each row (16-bit lanes) to one sum of four in the low half.
+  const auto pair_sum = [&](__m128i top, __m128i bottom) {
+    const __m128i down = _mm_add_epi16(top, bottom);
+    return _mm_add_epi16(down, _mm_srli_si128(down, 8));
+  };
+  // Four source pixels of each row to two rounded averages, in the low halves of 16-bit lanes.
+  const auto averages = [&](__m128i top, __m128i bottom) {
+    const __m128i left = pair_sum(_mm_unpacklo_epi8(top, zero), _mm_unpacklo_epi8(bottom, zero));
+    const __m128i right = pair_sum(_mm_unpackhi_epi8(top, zero), _mm_unpackhi_epi8(bottom, zero));
+    return _mm_srli_epi16(_mm_add_epi16(_mm_unpacklo_epi64(left, right), two), 2);
+  };
+  for (std::size_t y = 0; y < static_cast<std::size_t>(out.height_px); ++y) {
+    const std::uint8_t* top = bottom_up_rgba + (source_height - 1 - 2 * y) * source_row;
+    const std::uint8_t* bottom = top - source_row;
+    std::uint8_t* row = out.row(static_cast<int>(y));
+    std::size_t x = 0;
+    for (; x + 6 <= width; x += 4) {
+      const auto load = [&](const std::uint8_t* p) {
+        return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + x * 8));
+      };
+      const __m128i first = averages(load(top), load(bottom));
+      const __m128i second = averages(load(top + 16), load(bottom + 16));
+      const __m128i pixels = _mm_packus_epi16(first, second);
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(row + x * 3), _mm_shuffle_epi8(pixels, rgb));
+    }
+    for (; x < width; ++x) {
+      for (std::size_t c = 0; c < 3; ++c) {
+        const unsigned sum =
+            top[x * 8 + c] + top[x * 8 + 4 + c] + bottom[x * 8 + c] + bottom[x * 8 + 4 + c];
+        row[x * 3 + c] = static_cast<std::uint8_t>((sum + 2) / 4);
+      }
+    }
+  }
+}
+#endif
+
+void downsample_2(const std::uint8_t* bottom_up_rgba, image::Raster& out) {
+#if defined(__x86_64__)
+  static const bool ssse3 = __builtin_cpu_supports("ssse3");
+  if (ssse3) return downsample_rows_2_ssse3(bottom_up_rgba, out);
+#endif
+  downsample_rows<2>(bottom_up_rgba, out);
+}
+
 }  // namespace
 
 void downsample(const std::uint8_t* bottom_up_rgba, int width_px, int height_px, int factor,
@@ -54,7 +116,7 @@ void downsample(const std::uint8_t* bottom_up_rgba, int width_px, int height_px,
       downsample_rows<1>(bottom_up_rgba, out);
       break;
     case 2:
-      downsample_rows<2>(bottom_up_rgba, out);
+      downsample_2(bottom_up_rgba, out);
       break;
     case 3:
       downsample_rows<3>(bottom_up_rgba, out);

@@ -2,32 +2,55 @@
 
 #include <algorithm>
 
+#include "episode_spans.hpp"
 #include "vochart/core/angles.hpp"
 
 namespace vochart {
 
 namespace {
 
-struct Span {
-  std::size_t first;
-  std::size_t last;
+using sim_detail::Span;
+using sim_detail::Spans;
+
+// What one pass over the recorded instants finds, for the events made from it after.
+struct Episodes {
+  Spans manoeuvres, no_admissible;
+  std::vector<Spans> conflicts, actions;
+  std::vector<std::vector<std::size_t>> cpas;  // the instants where each target's TCPA turned ≤ 0
+
+  Episodes(std::size_t targets, double gap_s)
+      : manoeuvres(gap_s),
+        no_admissible(gap_s),
+        conflicts(targets, Spans(gap_s)),
+        actions(targets, Spans(gap_s)),
+        cpas(targets) {}
 };
 
-// Runs of instants where `flag` holds, merged across gaps shorter than gap_s, so that chattering
-// at a cone edge makes one episode, not hundreds.
-// A template, not std::function: it is called for every recorded instant of every target.
-template <class Flag>
-std::vector<Span> debounced_spans(const InstantHistory& instants, const Flag& flag, double gap_s) {
-  std::vector<Span> spans;
-  for (std::size_t k = 0; k < instants.size(); ++k) {
-    if (!flag(k)) continue;
-    if (!spans.empty() && instants[k].t_s - instants[spans.back().last].t_s <= gap_s) {
-      spans.back().last = k;
-    } else {
-      spans.push_back({k, k});
+// One pass, not one per flag and target: a 75-minute run records 45 000 instants, each with its
+// own decision on the heap.
+Episodes find_episodes(const SimResult& r) {
+  const std::size_t targets = r.scenario.targets.size();
+  const double gap = r.scenario.episode_gap_s;
+  Episodes e(targets, gap);
+  std::vector<std::optional<double>> last_cpa_s(targets);
+  for (std::size_t k = 0; k < r.instants.size(); ++k) {
+    const Instant& in = r.instants[k];
+    const Decision& d = in.decision;
+    if (d.acting) e.manoeuvres.add(k, in.t_s);
+    if (d.admissible_empty) e.no_admissible.add(k, in.t_s);
+    for (std::size_t i = 0; i < targets; ++i) {
+      if (d.targets[i].conflict) e.conflicts[i].add(k, in.t_s);
+      if (d.acts_for(i)) e.actions[i].add(k, in.t_s);
+      if (k == 0) continue;
+      const ClosestApproach& before = r.instants[k - 1].decision.targets[i].cpa;
+      const ClosestApproach& now = d.targets[i].cpa;
+      if (!(before.defined && now.defined && before.tcpa_s > 0.0 && now.tcpa_s <= 0.0)) continue;
+      if (last_cpa_s[i] && in.t_s - *last_cpa_s[i] <= gap) continue;
+      e.cpas[i].push_back(k);
+      last_cpa_s[i] = in.t_s;
     }
   }
-  return spans;
+  return e;
 }
 
 void add_span_events(SimResult& r, const std::vector<Span>& spans, EventKind start, EventKind end,
@@ -41,10 +64,7 @@ void add_span_events(SimResult& r, const std::vector<Span>& spans, EventKind sta
   }
 }
 
-void derive_manoeuvres(SimResult& r) {
-  const Scenario& sc = r.scenario;
-  const auto spans = debounced_spans(
-      r.instants, [&](std::size_t k) { return r.instants[k].decision.acting; }, sc.episode_gap_s);
+void derive_manoeuvres(SimResult& r, const std::vector<Span>& spans) {
   for (const Span& s : spans) {
     const Decision& first = r.instants[s.first].decision;
     ManoeuvreEpisode ep;
@@ -64,15 +84,10 @@ void derive_manoeuvres(SimResult& r) {
   }
 }
 
-void derive_target_events(SimResult& r, std::size_t i) {
+void derive_target_events(SimResult& r, std::size_t i, const Episodes& e) {
   const Scenario& sc = r.scenario;
   const double gap = sc.episode_gap_s;
-  add_span_events(
-      r,
-      debounced_spans(
-          r.instants, [&](std::size_t k) { return r.instants[k].decision.targets[i].conflict; },
-          gap),
-      EventKind::ConflictStart, EventKind::ConflictEnd, i);
+  add_span_events(r, e.conflicts[i].spans(), EventKind::ConflictStart, EventKind::ConflictEnd, i);
   // Violations from the integration-step spans the simulator recorded, merged across short gaps.
   const std::vector<ViolationSpan>& spans = r.outcomes[i].violations;
   for (std::size_t s = 0; s < spans.size();) {
@@ -84,25 +99,18 @@ void derive_target_events(SimResult& r, std::size_t i) {
     }
     s = last + 1;
   }
-  for (const Span& s : debounced_spans(
-           r.instants, [&](std::size_t k) { return r.instants[k].decision.acts_for(i); }, gap)) {
+  for (const Span& s : e.actions[i].spans()) {
     r.events.push_back({r.instants[s.first].t_s, EventKind::ActionFor, i,
                         r.instants[s.first].decision.demanded_course_deg});
   }
-  std::optional<double> last_cpa;
-  for (std::size_t k = 1; k < r.instants.size(); ++k) {
-    const ClosestApproach& before = r.instants[k - 1].decision.targets[i].cpa;
-    const ClosestApproach& now = r.instants[k].decision.targets[i].cpa;
-    if (!(before.defined && now.defined && before.tcpa_s > 0.0 && now.tcpa_s <= 0.0)) continue;
+  for (std::size_t k : e.cpas[i]) {
     const double t = r.instants[k].t_s;
-    if (last_cpa && t - *last_cpa <= gap) continue;
     const double range = r.instants[k].decision.targets[i].range_m;
     r.events.push_back({t, EventKind::Cpa, i, range});
     if (!r.outcomes[i].cpa_time_s) {
       r.outcomes[i].cpa_time_s = t;
       r.outcomes[i].cpa_distance_m = range;
     }
-    last_cpa = t;
   }
 }
 
@@ -142,14 +150,11 @@ const char* event_kind_name(EventKind kind) {
 
 void derive_events(SimResult& r) {
   if (r.instants.empty()) return;
-  derive_manoeuvres(r);
-  for (std::size_t i = 0; i < r.scenario.targets.size(); ++i) derive_target_events(r, i);
-  add_span_events(
-      r,
-      debounced_spans(
-          r.instants, [&](std::size_t k) { return r.instants[k].decision.admissible_empty; },
-          r.scenario.episode_gap_s),
-      EventKind::NoAdmissibleStart, EventKind::NoAdmissibleEnd, std::nullopt);
+  const Episodes e = find_episodes(r);
+  derive_manoeuvres(r, e.manoeuvres.spans());
+  for (std::size_t i = 0; i < r.scenario.targets.size(); ++i) derive_target_events(r, i, e);
+  add_span_events(r, e.no_admissible.spans(), EventKind::NoAdmissibleStart,
+                  EventKind::NoAdmissibleEnd, std::nullopt);
   if (r.verdict.numerical_failure) {
     r.events.push_back(
         {r.verdict.numerical_failure->t_s, EventKind::NumericalFailure, std::nullopt, 0.0});

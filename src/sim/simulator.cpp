@@ -8,6 +8,7 @@
 #include <string>
 
 #include "colreg_monitor.hpp"
+#include "episode_spans.hpp"
 #include "vochart/core/angles.hpp"
 #include "vochart/core/check.hpp"
 #include "vochart/sim/events.hpp"
@@ -231,25 +232,23 @@ Instant step(const World& world, SimState& state) {
 
 namespace {
 
-// Where the own ship starts to act for a target: a new span of Decision::acts_for, spans merged
-// across gaps up to episode_gap_s as the ActionFor events are (events.cpp), but over every
-// control instant.
+// Where the own ship starts to act for a target: a new episode of Decision::acts_for, cut as the
+// ActionFor events are (episode_spans.hpp), but over every control instant.
 class ActionStarts {
  public:
-  ActionStarts(std::size_t targets, double gap_s) : last_s_(targets), gap_s_(gap_s) {}
+  ActionStarts(std::size_t targets, double gap_s) : spans_(targets, sim_detail::Spans(gap_s)) {}
   std::span<const colreg_detail::ActionStart> at(const Instant& in) {
     starts_.clear();
     for (std::size_t i : in.decision.acting_for) {
-      if (!last_s_[i] || in.t_s - *last_s_[i] > gap_s_)
-        starts_.push_back({i, in.decision.demanded_course_deg});
-      last_s_[i] = in.t_s;
+      if (spans_[i].add(instant_, in.t_s)) starts_.push_back({i, in.decision.demanded_course_deg});
     }
+    ++instant_;
     return starts_;
   }
 
  private:
-  std::vector<std::optional<double>> last_s_;
-  double gap_s_;
+  std::vector<sim_detail::Spans> spans_;
+  std::size_t instant_ = 0;
   std::vector<colreg_detail::ActionStart> starts_;
 };
 

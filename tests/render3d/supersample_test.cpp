@@ -2,6 +2,8 @@
 #include "vochart/render3d/supersample.hpp"
 
 #include <catch2/catch.hpp>
+#include <random>
+#include <vector>
 
 #include "vochart/core/errors.hpp"
 
@@ -43,4 +45,41 @@ TEST_CASE("supersampling rounds each channel of a 3 x 3 block to the nearest lev
   CHECK(out.at(0, 0) == image::Pixel{4, 255, 1});  // 36/9 = 4; 5/9 rounds to 1
   CHECK_THROWS_AS(downsample(block, 1, 1, 5, out), InputError);
   CHECK_THROWS_AS(downsample(block, 1, 1, 0, out), InputError);
+}
+
+TEST_CASE("supersampling of random frames of awkward sizes matches a per-channel average",
+          "[render3d][image][oracle]") {
+  // Every factor, widths around the vector loop's steps (4 pixels, stopping 2 short of the end):
+  // each output channel is the rounded mean of its k × k samples, rows flipped.
+  std::mt19937 rng(2412);
+  std::uniform_int_distribution<int> byte(0, 255);
+  for (int factor = 1; factor <= 4; ++factor) {
+    for (int width : {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 13, 37, 333}) {
+      for (int height : {1, 2, 5}) {
+        const int sw = width * factor, sh = height * factor;
+        std::vector<std::uint8_t> source(static_cast<std::size_t>(sw) * sh * 4);
+        for (auto& v : source) v = static_cast<std::uint8_t>(byte(rng));
+        image::Raster out;
+        downsample(source.data(), width, height, factor, out);
+        const int samples = factor * factor;
+        for (int y = 0; y < height; ++y) {
+          for (int x = 0; x < width; ++x) {
+            for (int c = 0; c < 3; ++c) {
+              int sum = 0;
+              for (int sy = 0; sy < factor; ++sy) {
+                const int bottom_up_row = sh - 1 - (y * factor + sy);
+                for (int sx = 0; sx < factor; ++sx)
+                  sum +=
+                      source[(static_cast<std::size_t>(bottom_up_row) * sw + x * factor + sx) * 4 +
+                             c];
+              }
+              INFO("factor " << factor << ", " << width << " x " << height << ", pixel " << x << ","
+                             << y << ", channel " << c);
+              REQUIRE(out.at(x, y)[static_cast<std::size_t>(c)] == (sum + samples / 2) / samples);
+            }
+          }
+        }
+      }
+    }
+  }
 }
