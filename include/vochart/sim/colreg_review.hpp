@@ -14,7 +14,9 @@ EncounterObservation observe(const SimResult& r, std::size_t k, std::size_t i);
 
 /// The analysis over the recorded instants, the ActionFor events marking where the own ship
 /// starts to act for each target: fills result.colreg (episodes, held types and rule checks per
-/// target) and adds the encounter events, keeping result.events sorted by time.
+/// target) and adds the encounter events, keeping result.events sorted by time. An instant whose
+/// decision assesses the targets must assess the instant's own positions and velocities: the
+/// trackers take each target's range and CPA from that assessment.
 void derive_colreg(SimResult& result);
 
 }  // namespace vochart
