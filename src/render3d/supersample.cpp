@@ -13,36 +13,40 @@ namespace vochart::render3d {
 
 namespace {
 
-// The factor is a template argument so the loops unroll and the averaging divides by a
-// constant; channels are summed two at a time in 16-bit lanes of a 32-bit word (at most
-// 16 × 255 per lane). A plain per-channel loop took longer than the GL frame at -O2.
+// Output pixel x of the source rows `rows` (top first), as RGB at `rgb`. The factor is a template
+// argument so the loops unroll and the averaging divides by a constant; channels are summed two
+// at a time in 16-bit lanes of a 32-bit word (at most 16 × 255 per lane). A plain per-channel
+// loop took longer than the GL frame at -O2.
+template <int kFactor>
+void average_pixel(const std::uint8_t* const* rows, std::size_t x, std::uint8_t* rgb) {
+  constexpr std::uint32_t kSamples = kFactor * kFactor;
+  constexpr std::uint32_t kLanes = 0x00FF00FFu;
+  std::uint32_t even = 0, odd = 0;  // channels 0 and 2 (R, B), channel 1 (G) and alpha
+  for (std::size_t sy = 0; sy < kFactor; ++sy) {
+    for (std::size_t sx = 0; sx < kFactor; ++sx) {
+      std::uint32_t pixel;
+      std::memcpy(&pixel, rows[sy] + (x * kFactor + sx) * 4, 4);
+      even += pixel & kLanes;
+      odd += (pixel >> 8) & kLanes;
+    }
+  }
+  rgb[0] = static_cast<std::uint8_t>(((even & 0xFFFFu) + kSamples / 2) / kSamples);
+  rgb[1] = static_cast<std::uint8_t>(((odd & 0xFFFFu) + kSamples / 2) / kSamples);
+  rgb[2] = static_cast<std::uint8_t>(((even >> 16) + kSamples / 2) / kSamples);
+}
+
 template <int kFactor>
 void downsample_rows(const std::uint8_t* bottom_up_rgba, image::Raster& out) {
   const std::size_t width = static_cast<std::size_t>(out.width_px);
   const std::size_t source_height = static_cast<std::size_t>(out.height_px) * kFactor;
   const std::size_t source_row = width * kFactor * 4;
-  constexpr std::uint32_t kSamples = kFactor * kFactor;
-  constexpr std::uint32_t kLanes = 0x00FF00FFu;
   for (std::size_t y = 0; y < static_cast<std::size_t>(out.height_px); ++y) {
     // GL rows run bottom-up: output row y takes source rows counted from the top.
     const std::uint8_t* rows[kFactor];
     for (std::size_t sy = 0; sy < kFactor; ++sy)
       rows[sy] = bottom_up_rgba + (source_height - 1 - (y * kFactor + sy)) * source_row;
     std::uint8_t* row = out.row(static_cast<int>(y));
-    for (std::size_t x = 0; x < width; ++x) {
-      std::uint32_t even = 0, odd = 0;  // channels 0 and 2 (R, B), channel 1 (G) and alpha
-      for (std::size_t sy = 0; sy < kFactor; ++sy) {
-        for (std::size_t sx = 0; sx < kFactor; ++sx) {
-          std::uint32_t pixel;
-          std::memcpy(&pixel, rows[sy] + (x * kFactor + sx) * 4, 4);
-          even += pixel & kLanes;
-          odd += (pixel >> 8) & kLanes;
-        }
-      }
-      row[x * 3 + 0] = static_cast<std::uint8_t>(((even & 0xFFFFu) + kSamples / 2) / kSamples);
-      row[x * 3 + 1] = static_cast<std::uint8_t>(((odd & 0xFFFFu) + kSamples / 2) / kSamples);
-      row[x * 3 + 2] = static_cast<std::uint8_t>(((even >> 16) + kSamples / 2) / kSamples);
-    }
+    for (std::size_t x = 0; x < width; ++x) average_pixel<kFactor>(rows, x, row + x * 3);
   }
 }
 
@@ -51,7 +55,7 @@ void downsample_rows(const std::uint8_t* bottom_up_rgba, image::Raster& out) {
 // widened to 16-bit lanes, summed in pairs down and across, rounded as above, packed and the
 // alpha dropped by one byte shuffle (3.8 ms for a 2560 × 1920 frame before). The 16-byte store
 // runs 4 bytes into the next pixels' place, so the loop stops two pixels before the end of the
-// row and the plain loop does the rest. The same bytes as the plain loop's.
+// row and average_pixel does the rest. The same bytes as the plain loop's.
 __attribute__((target("ssse3"))) void downsample_rows_2_ssse3(const std::uint8_t* bottom_up_rgba,
                                                               image::Raster& out) {
   const std::size_t width = static_cast<std::size_t>(out.width_px);
@@ -85,13 +89,8 @@ __attribute__((target("ssse3"))) void downsample_rows_2_ssse3(const std::uint8_t
       const __m128i pixels = _mm_packus_epi16(first, second);
       _mm_storeu_si128(reinterpret_cast<__m128i*>(row + x * 3), _mm_shuffle_epi8(pixels, rgb));
     }
-    for (; x < width; ++x) {
-      for (std::size_t c = 0; c < 3; ++c) {
-        const unsigned sum =
-            top[x * 8 + c] + top[x * 8 + 4 + c] + bottom[x * 8 + c] + bottom[x * 8 + 4 + c];
-        row[x * 3 + c] = static_cast<std::uint8_t>((sum + 2) / 4);
-      }
-    }
+    const std::uint8_t* const rows[] = {top, bottom};
+    for (; x < width; ++x) average_pixel<2>(rows, x, row + x * 3);
   }
 }
 #endif
