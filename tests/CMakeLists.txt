@@ -27,7 +27,10 @@ function(vochart_test_suite name)
   if(name STREQUAL "cli" OR name STREQUAL "browser")
     add_dependencies(tests_${name} vochart)  # these run the real binary
   endif()
-  catch_discover_tests(tests_${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600)
+  # --warn NoTests: a name ctest cannot pass back whole (a ";" splits it) fails instead of
+  # running nothing.
+  catch_discover_tests(tests_${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests
+                       PROPERTIES TIMEOUT 600)
 endfunction()
 
 vochart_test_suite(core LIBS vochart_core)

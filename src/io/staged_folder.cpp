@@ -78,16 +78,24 @@ StagedFolder::~StagedFolder() {
 }
 
 void StagedFolder::commit() {
-  const fs::path parent = detail::parent_of(target_);
-  const std::string name = target_.filename().string();
-  const std::string staging = staging_.filename().string();
-  const Fd dir = detail::open_folder(parent);
-  detail::refuse_link(dir.get(), name, target_.string());
+  sync();
+  publish();
+}
+
+void StagedFolder::sync() const {
   // The files were written without an fsync each (write_file_atomic): one sync of the
   // filesystem puts them all on disk before the swap makes them visible.
   if (::syncfs(detail::open_folder(staging_).get()) != 0)
     throw InputError(system_error(target_.string() + ": cannot sync", errno));
   detail::fault_point("folder-synced");
+}
+
+void StagedFolder::publish() {
+  const fs::path parent = detail::parent_of(target_);
+  const std::string name = target_.filename().string();
+  const std::string staging = staging_.filename().string();
+  const Fd dir = detail::open_folder(parent);
+  detail::refuse_link(dir.get(), name, target_.string());
   detail::fault_point("staged");
   const bool had_old = exists_in(dir.get(), name);
   int error = 0;

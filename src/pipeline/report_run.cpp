@@ -1,15 +1,21 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <exception>
+#include <functional>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <numeric>
+#include <optional>
 
 #include "vochart/chart/keyframe_chart.hpp"
 #include "vochart/chart/palette.hpp"
 #include "vochart/core/errors.hpp"
 #include "vochart/core/parallel.hpp"
+#include "vochart/io/commit_queue.hpp"
 #include "vochart/io/result_writer.hpp"
 #include "vochart/io/safe_write.hpp"
 #include "vochart/pipeline/runs.hpp"
@@ -97,73 +103,171 @@ std::vector<std::size_t> longest_first(const std::vector<ScenarioInput>& inputs)
   return order;
 }
 
-}  // namespace
+// A scenario's report written into its staging folder, not yet committed.
+struct StagedReport {
+  ScenarioReport report;
+  std::unique_ptr<io::StagedFolder> folder;
+};
 
-ScenarioReport report_scenario(const ScenarioInput& input, const ReportSettings& settings,
-                               const report::Templates& templates) {
-  const auto start = std::chrono::steady_clock::now();
-  ScenarioReport out{simulate(input.scenario), input.folder, {}, 0.0};
-  const SimResult& r = out.result;
-  io::StagedFolder folder(settings.output_dir / out.folder);
-  const std::size_t threads = settings.threads == 0 ? default_threads() : settings.threads;
+// One scenario's report as jobs of a queue (queue_report); shared by its jobs.
+struct ReportWork {
+  const ScenarioInput* input = nullptr;
+  const ReportSettings* settings = nullptr;
+  const report::Templates* templates = nullptr;
+  std::size_t replay_threads = 1;
+  std::function<void(StagedReport&)> done;  ///< called with the written report
+  std::exception_ptr* error = nullptr;      ///< where a failure goes
+  std::mutex error_mutex;
 
+  std::chrono::steady_clock::time_point start;
+  StagedReport staged;
   render::RenderOptions ro;
-  ro.palette = chart::palette(settings.palette).name();
-  std::vector<const FigureFormat*> formats;
-  for (const FigureFormat& f : figure_formats()) formats.push_back(&f);
-  const FigureFormat* svg = &figure_format("svg");
-  const std::vector<Figure> figures =
-      scenario_figures(r, r.keyframes, chart::figure_preset("double"));
-
-  // Every artifact but the page at once: the 3D view first (the longest job, and the first call
-  // loads the GL library), each figure in every format, the data files and the thumbnail; then
-  // the page, which embeds them.
-  report::ScenarioPage page;
+  std::vector<Figure> figures;
   SvgStore svgs;
-  constexpr std::size_t spacetime_job = 0, data_job = 1, thumbnail_job = 2, figure_jobs = 3;
-  run_parallel(figure_jobs + figures.size(), threads, [&](std::size_t i) {
-    if (i >= figure_jobs) {
-      const Figure& figure = figures[i - figure_jobs];
-      svgs.put(figure.stem, write_figure(figure, folder.path(), formats, ro, svg));
-    } else if (i == data_job) {
-      write_simulation_files(r, folder.path());
-    } else if (i == spacetime_job && settings.spacetime && render3d::is_available()) {
-      const std::string png =
-          render3d::render_spacetime_png(r, report_spacetime_view(), chart::palette(ro.palette));
-      io::write_file_atomic(folder.path() / "spacetime.png", png);
-      page.spacetime = report::Figure{report::data_uri("image/png", png), kSpacetimeCaption};
-    } else if (i == thumbnail_job && !r.keyframes.empty()) {
-      // Twice the index's 180 px, for high-density screens.
-      out.thumbnail_data_uri =
-          report::data_uri("image/png", thumbnail_png(r, r.keyframes.back(), ro, 360));
-    }
-  });
-  if (settings.replay) {
-    PlayerSettings player = *settings.replay;
-    player.palette = ro.palette;
-    page.replay = build_player(r, player, folder.path(), threads);
-  }
+  report::ScenarioPage page;
+  std::atomic<std::size_t> left{0};  ///< artifact jobs not yet done
 
+  void fail(std::exception_ptr e) {
+    const std::lock_guard lock(error_mutex);
+    if (!*error) *error = std::move(e);
+  }
+  bool failed() {
+    const std::lock_guard lock(error_mutex);
+    return *error != nullptr;
+  }
+};
+
+// The artifacts besides the page, in the order they are queued: the 3D view first (the longest
+// job, and the first call loads the GL library), the data files, the thumbnail, each figure in
+// every format.
+constexpr std::size_t kSpacetimeJob = 0, kDataJob = 1, kThumbnailJob = 2, kFigureJobs = 3;
+
+void write_artifact(ReportWork& w, std::size_t i) {
+  const SimResult& r = w.staged.report.result;
+  const fs::path& folder = w.staged.folder->path();
+  if (i >= kFigureJobs) {
+    static const std::vector<const FigureFormat*> formats = [] {
+      std::vector<const FigureFormat*> all;
+      for (const FigureFormat& f : figure_formats()) all.push_back(&f);
+      return all;
+    }();
+    const Figure& figure = w.figures[i - kFigureJobs];
+    w.svgs.put(figure.stem, write_figure(figure, folder, formats, w.ro, &figure_format("svg")));
+  } else if (i == kDataJob) {
+    write_simulation_files(r, folder);
+  } else if (i == kSpacetimeJob && w.settings->spacetime && render3d::is_available()) {
+    const std::string png =
+        render3d::render_spacetime_png(r, report_spacetime_view(), chart::palette(w.ro.palette));
+    io::write_file_atomic(folder / "spacetime.png", png);
+    w.page.spacetime = report::Figure{report::data_uri("image/png", png), kSpacetimeCaption};
+  } else if (i == kThumbnailJob && !r.keyframes.empty()) {
+    // Twice the index's 180 px, for high-density screens.
+    w.staged.report.thumbnail_data_uri =
+        report::data_uri("image/png", thumbnail_png(r, r.keyframes.back(), w.ro, 360));
+  }
+}
+
+// After the last artifact: the replay when asked, then the page, which embeds the figures.
+void write_page(ReportWork& w) {
+  const SimResult& r = w.staged.report.result;
+  const fs::path& folder = w.staged.folder->path();
+  report::ScenarioPage& page = w.page;
+  if (w.settings->replay) {
+    PlayerSettings player = *w.settings->replay;
+    player.palette = w.ro.palette;
+    page.replay = build_player(r, player, folder, w.replay_threads);
+  }
   page.result = &r;
-  page.origin = input.origin;
+  page.origin = w.input->origin;
   page.tool_version = tool_version();
   for (const KeyFrame& k : r.keyframes) {
     page.keyframes.push_back(
-        {report::data_uri("image/svg+xml", svgs.at(std::string("frame-") + k.label)),
+        {report::data_uri("image/svg+xml", w.svgs.at(std::string("frame-") + k.label)),
          report::keyframe_caption(r, k)});
   }
-  for (const Figure& figure : figures) {
-    const report::Figure f{report::data_uri("image/svg+xml", svgs.at(figure.stem)),
+  for (const Figure& figure : w.figures) {
+    const report::Figure f{report::data_uri("image/svg+xml", w.svgs.at(figure.stem)),
                            figure_caption(figure.stem)};
     if (figure.stem == "composite") page.composite = f;
     if (figure.stem.rfind("plot-", 0) == 0) page.plots.push_back(f);
   }
-  page.files = file_links(figures, page.spacetime.has_value());
-  io::write_file_atomic(folder.path() / "index.html",
-                        report::render_scenario_page(page, templates));
-  folder.commit();
-  out.run_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return out;
+  page.files = file_links(w.figures, page.spacetime.has_value());
+  io::write_file_atomic(folder / "index.html", report::render_scenario_page(page, *w.templates));
+  w.staged.report.run_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - w.start).count();
+  w.done(w.staged);
+}
+
+// Queues one scenario's report on `jobs`: a job that simulates and then queues the artifacts,
+// each a job of its own for whichever thread is free, the last of them writing the page. The
+// written report goes to `done`, uncommitted; a failure to `error`.
+void queue_report(JobQueue& jobs, const std::shared_ptr<ReportWork>& work) {
+  jobs.add([&jobs, work] {
+    ReportWork& w = *work;
+    try {
+      w.start = std::chrono::steady_clock::now();
+      // One statement each: GCC 12 destroys a braced temporary twice when a later element
+      // throws (the folder refusing a planted link).
+      w.staged.report.result = simulate(w.input->scenario);
+      w.staged.report.folder = w.input->folder;
+      w.staged.folder =
+          std::make_unique<io::StagedFolder>(w.settings->output_dir / w.input->folder);
+      w.ro.palette = chart::palette(w.settings->palette).name();
+      const SimResult& r = w.staged.report.result;
+      w.figures = scenario_figures(r, r.keyframes, chart::figure_preset("double"));
+    } catch (...) {
+      w.fail(std::current_exception());
+      return;
+    }
+    const std::size_t n = kFigureJobs + w.figures.size();
+    w.left = n;
+    std::vector<JobQueue::Job> artifacts;
+    for (std::size_t i = 0; i < n; ++i) {
+      artifacts.push_back([work, i] {
+        try {
+          write_artifact(*work, i);
+        } catch (...) {
+          work->fail(std::current_exception());
+        }
+        if (work->left.fetch_sub(1) != 1 || work->failed()) return;
+        try {
+          write_page(*work);
+        } catch (...) {
+          work->fail(std::current_exception());
+        }
+      });
+    }
+    jobs.add_next(std::move(artifacts));
+  });
+}
+
+std::shared_ptr<ReportWork> report_work(const ScenarioInput& input, const ReportSettings& settings,
+                                        const report::Templates& templates,
+                                        std::exception_ptr& error) {
+  auto work = std::make_shared<ReportWork>();
+  work->input = &input;
+  work->settings = &settings;
+  work->templates = &templates;
+  work->error = &error;
+  return work;
+}
+
+}  // namespace
+
+ScenarioReport report_scenario(const ScenarioInput& input, const ReportSettings& settings,
+                               const report::Templates& templates) {
+  const std::size_t threads = settings.threads == 0 ? default_threads() : settings.threads;
+  std::exception_ptr error;
+  std::optional<StagedReport> written;
+  JobQueue jobs;
+  std::shared_ptr<ReportWork> work = report_work(input, settings, templates, error);
+  work->replay_threads = threads;
+  work->done = [&](StagedReport& staged) { written = std::move(staged); };
+  queue_report(jobs, work);
+  jobs.run(threads);
+  if (error) std::rethrow_exception(error);
+  written->folder->commit();
+  return std::move(written->report);
 }
 
 BatchOutcome run_batch(const std::vector<ScenarioInput>& inputs, const ReportSettings& settings,
@@ -178,34 +282,41 @@ BatchOutcome run_batch(const std::vector<ScenarioInput>& inputs, const ReportSet
     std::error_code ec;
     std::filesystem::remove(settings.output_dir / file, ec);
   }
-  // Scenarios in parallel, each on one thread: with many scenarios that keeps every core busy
-  // without nesting pools.
-  ReportSettings one = settings;
-  one.threads = 1;
-  const std::vector<std::size_t> order = longest_first(inputs);
+  JobQueue jobs;
   // Loading the GL library and making its context takes a quarter of a second, under the lock
-  // every 3D view takes: as a job of its own it runs beside the first scenarios, where else
-  // the second worker would wait for it at its first view.
-  const std::size_t gl_jobs = settings.spacetime && inputs.size() > 1 ? 1 : 0;
-  run_parallel(gl_jobs + inputs.size(), threads, [&](std::size_t job) {
-    if (job < gl_jobs) {
+  // every 3D view takes: as a job of its own it runs beside the first scenario, where else the
+  // second thread would wait for it at its first view.
+  if (settings.spacetime && inputs.size() > 1) {
+    jobs.add([] {
       try {
         render3d::prepare_spacetime(report_spacetime_view());
       } catch (const InputError&) {  // the scenarios' own views say why
       }
-      return;
-    }
-    const std::size_t i = order[job - gl_jobs];
-    ScenarioReport report = report_scenario(inputs[i], one, templates);
-    // The page is written: keep the facts, release the history (its memory too: `= {}` would
-    // assign an empty list and keep the capacity, tens of megabytes per scenario).
-    report.result.instants = InstantHistory();
-    if (progress) {
-      progress(inputs.size(), fmt::format("{} {}", report.result.scenario.name,
-                                          verdict_status_name(report.result.verdict.status)));
-    }
-    outcome.reports[i] = std::move(report);
-  });
+    });
+  }
+  // The disk's work overlaps the next scenarios': the threads stage, another thread commits.
+  io::CommitQueue commits;
+  std::vector<std::exception_ptr> errors(inputs.size());
+  for (const std::size_t i : longest_first(inputs)) {
+    std::shared_ptr<ReportWork> work = report_work(inputs[i], settings, templates, errors[i]);
+    work->done = [&, i](StagedReport& staged) {
+      commits.push(std::move(staged.folder));
+      ScenarioReport& report = staged.report;
+      // The page is written: keep the facts, release the history (its memory too: `= {}` would
+      // assign an empty list and keep the capacity, tens of megabytes per scenario).
+      report.result.instants = InstantHistory();
+      if (progress) {
+        progress(inputs.size(), fmt::format("{} {}", report.result.scenario.name,
+                                            verdict_status_name(report.result.verdict.status)));
+      }
+      outcome.reports[i] = std::move(report);
+    };
+    queue_report(jobs, work);
+  }
+  jobs.run(threads);
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
 
   std::vector<report::BatchEntry> entries;
   for (const ScenarioReport& r : outcome.reports) {
@@ -213,14 +324,16 @@ BatchOutcome run_batch(const std::vector<ScenarioInput>& inputs, const ReportSet
     outcome.failed += r.result.verdict.pass() ? 0 : 1;
   }
   for (std::size_t i = 0; i < inputs.size(); ++i) entries[i].origin = inputs[i].origin;
-  io::write_file_atomic(settings.output_dir / "summary.json",
-                        report::batch_summary_json(entries, tool_version()));
-  io::write_file_atomic(settings.output_dir / "junit.xml",
-                        report::junit_xml(entries, settings.junit_times));
+  // Made while the last folders are committed, written once they are.
+  const std::string summary = report::batch_summary_json(entries, tool_version());
+  const std::string junit = report::junit_xml(entries, settings.junit_times);
+  const std::string index =
+      report::render_index_page(entries, templates, "vochart scenarios", tool_version());
+  commits.finish();
+  io::write_file_atomic(settings.output_dir / "summary.json", summary);
+  io::write_file_atomic(settings.output_dir / "junit.xml", junit);
   outcome.index = settings.output_dir / "index.html";
-  io::write_file_atomic(
-      outcome.index,
-      report::render_index_page(entries, templates, "vochart scenarios", tool_version()));
+  io::write_file_atomic(outcome.index, index);
   return outcome;
 }
 

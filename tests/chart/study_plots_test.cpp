@@ -109,7 +109,7 @@ TEST_CASE("a cell without runs has a legend line and no curve", "[chart][study]"
   CHECK(shapes_of<Path>(list, "plot:series:one").size() == 1);
 }
 
-TEST_CASE("rate dots and interval whiskers sit at their numbers; rows over the check stand out",
+TEST_CASE("rate dots and interval whiskers sit at their numbers, rows over the check stand out",
           "[chart][study]") {
   const ChartStyle style;
   std::mt19937_64 rng(7);

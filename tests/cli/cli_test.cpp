@@ -48,7 +48,7 @@ TEST_CASE("with no arguments vochart reports every embedded scenario into output
   fs::remove_all(dir);
 }
 
-TEST_CASE("the default job writes where -o says; -o before a subcommand is refused", "[cli]") {
+TEST_CASE("the default job writes where -o says, -o before a subcommand is refused", "[cli]") {
   const fs::path dir = fresh_dir("default-output");
   {
     std::ofstream taken(dir / "taken");  // a file where the folder would go: the job says so

@@ -68,7 +68,7 @@ TEST_CASE("report --palette colours the report's 3D view too", "[cli][spacetime]
 }
 
 TEST_CASE(
-    "render --elevation takes (0, 90], 90 looking straight down, and refuses the rest in one line",
+    "render --elevation takes above 0 up to 90 (90: straight down), refuses the rest in one line",
     "[cli][spacetime][errors]") {
   const fs::path dir = fresh_dir("spacetime-elevation");
   const std::string base = "render " + scenario_path("tian2015-scenario1.yaml") +

@@ -7,7 +7,7 @@
 using namespace vochart;
 using Catch::Matchers::WithinAbs;
 
-TEST_CASE("wrap_360 maps every course into [0, 360)", "[angles]") {
+TEST_CASE("wrap_360 maps every course into 0 to 360, 360 left out", "[angles]") {
   CHECK(wrap_360(0.0) == 0.0);
   CHECK(wrap_360(360.0) == 0.0);
   CHECK_THAT(wrap_360(-10.0), WithinAbs(350.0, 1e-12));
@@ -21,7 +21,7 @@ TEST_CASE("wrap_360 maps every course into [0, 360)", "[angles]") {
   }
 }
 
-TEST_CASE("wrap_180 maps every difference into (-180, 180]", "[angles]") {
+TEST_CASE("wrap_180 maps every difference into -180 to 180, -180 left out", "[angles]") {
   CHECK(wrap_180(180.0) == 180.0);
   CHECK(wrap_180(-180.0) == 180.0);
   CHECK_THAT(wrap_180(190.0), WithinAbs(-170.0, 1e-12));

@@ -3,9 +3,11 @@
 #include <atomic>
 #include <catch2/catch.hpp>
 #include <chrono>
+#include <condition_variable>
 #include <mutex>
 #include <set>
 #include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -57,7 +59,7 @@ TEST_CASE("every job runs exactly once, on at most the threads asked for", "[cor
   }
 }
 
-TEST_CASE("failed jobs do not stop the others; each error is kept, the first is rethrown",
+TEST_CASE("failed jobs do not stop the others, each error is kept, the first is rethrown",
           "[core][parallel]") {
   std::atomic<int> done{0};
   const auto errors = run_parallel_collect(40, 4, [&](std::size_t i) {
@@ -156,4 +158,125 @@ TEST_CASE("no jobs is no work", "[core][parallel]") {
       0, 4, [&](std::size_t, int&) { called = true; }, [&](std::size_t, int&) { called = true; });
   CHECK_FALSE(called);
   CHECK(default_jobs() >= 1);
+}
+
+namespace {
+
+// A job that adds `fanout` parts, each of which does the same down to `depth` 0; counts runs.
+void add_tree(JobQueue& jobs, std::atomic<int>& runs, int depth, int fanout) {
+  ++runs;
+  if (depth == 0) return;
+  std::vector<JobQueue::Job> parts;
+  for (int k = 0; k < fanout; ++k) {
+    parts.push_back([&jobs, &runs, depth, fanout] { add_tree(jobs, runs, depth - 1, fanout); });
+  }
+  jobs.add_next(std::move(parts));
+}
+
+}  // namespace
+
+TEST_CASE("a job queue runs every job, also those its jobs add, then returns", "[core][parallel]") {
+  for (std::size_t threads : {1u, 2u, 3u, 8u}) {
+    INFO(threads << " threads");
+    JobQueue jobs;
+    std::atomic<int> runs{0};
+    Concurrency c;
+    for (int root = 0; root < 5; ++root) {
+      jobs.add([&] {
+        c.enter();
+        add_tree(jobs, runs, 3, 3);  // 1 + 3 + 9 + 27 jobs
+        c.leave();
+      });
+    }
+    jobs.run(threads);
+    CHECK(runs == 5 * 40);
+    CHECK(static_cast<std::size_t>(c.most.load()) <= threads);
+    jobs.run(threads);  // dry: returns at once
+    CHECK(runs == 5 * 40);
+  }
+}
+
+TEST_CASE("a job's parts come before new jobs, on the thread that ran it", "[core][parallel]") {
+  SECTION("one thread: depth first") {
+    JobQueue jobs;
+    std::vector<std::string> order;
+    jobs.add([&] {
+      order.push_back("a");
+      jobs.add_next({[&] { order.push_back("a1"); },
+                     [&] {
+                       order.push_back("a2");
+                       jobs.add_next({[&] { order.push_back("a2x"); }});
+                     }});
+    });
+    jobs.add([&] { order.push_back("b"); });
+    jobs.run(1);
+    CHECK(order == std::vector<std::string>{"a", "a1", "a2", "a2x", "b"});
+  }
+  SECTION("two threads, the other one busy: the parts stay where they were made") {
+    // The long job waits until the parts have run: the thread running it cannot take them.
+    JobQueue jobs;
+    std::mutex mutex;
+    std::condition_variable changed;
+    int parts_done = 0;
+    std::thread::id parent;
+    std::vector<std::thread::id> part_threads;
+    jobs.add([&] {
+      parent = std::this_thread::get_id();
+      std::vector<JobQueue::Job> parts;
+      for (int k = 0; k < 4; ++k) {
+        parts.push_back([&] {
+          const std::lock_guard lock(mutex);
+          part_threads.push_back(std::this_thread::get_id());
+          ++parts_done;
+          changed.notify_all();
+        });
+      }
+      jobs.add_next(std::move(parts));
+    });
+    jobs.add([&] {
+      std::unique_lock lock(mutex);
+      changed.wait_for(lock, std::chrono::seconds(10), [&] { return parts_done == 4; });
+    });
+    jobs.run(2);
+    REQUIRE(part_threads.size() == 4);
+    for (const std::thread::id id : part_threads) CHECK(id == parent);
+  }
+}
+
+TEST_CASE("a thread out of work takes the parts of another's job", "[core][parallel]") {
+  // Two parts that each wait for the other to start: only two threads running them finish
+  // without the timeout; nothing else is queued, so the idle thread must take one.
+  JobQueue jobs;
+  std::mutex mutex;
+  std::condition_variable changed;
+  int started = 0;
+  bool met = true;
+  std::set<std::thread::id> ids;
+  const auto part = [&] {
+    std::unique_lock lock(mutex);
+    ids.insert(std::this_thread::get_id());
+    ++started;
+    changed.notify_all();
+    met = changed.wait_for(lock, std::chrono::seconds(10), [&] { return started == 2; }) && met;
+  };
+  jobs.add([&] { jobs.add_next({part, part}); });
+  jobs.run(2);
+  CHECK(met);
+  CHECK(ids.size() == 2);
+}
+
+TEST_CASE("a job queue's failed job ends nothing else, and the first error is rethrown",
+          "[core][parallel]") {
+  JobQueue jobs;
+  std::atomic<int> runs{0};
+  jobs.add([&] {
+    ++runs;
+    jobs.add_next({[&] { ++runs; }, [] { throw std::runtime_error("part failed"); }});
+  });
+  for (int k = 0; k < 6; ++k) jobs.add([&] { ++runs; });
+  CHECK_THROWS_WITH(jobs.run(2), "part failed");
+  CHECK(runs == 8);
+  jobs.add([&] { ++runs; });  // usable again
+  jobs.run(2);
+  CHECK(runs == 9);
 }

@@ -100,7 +100,7 @@ TEST_CASE("the colreg policy's keys are read, checked and written into the param
              Contains("known: nearest-current, colreg"));
 }
 
-TEST_CASE("a waypoint may be written as a pair [x_m, y_m] in the file", "[io][loader][route]") {
+TEST_CASE("a waypoint may be written as a pair x_m, y_m in the file", "[io][loader][route]") {
   const Scenario s = io::load_scenario_text(
       valid_with(kRouteLine, "  speed_mps: 6\n  route: [[5000, 0], {x_nm: 3, y_nm: 2}]\ntargets:"),
       "route.yaml");

@@ -242,7 +242,7 @@ void count_syncs(const char* step) {
 
 }  // namespace
 
-TEST_CASE("files of a staged folder are synced once, at the commit; other files each",
+TEST_CASE("files of a staged folder are synced once, at the commit, other files each",
           "[io][safe-write][staged]") {
   const fs::path dir = fresh("sync-once");
   g_file_syncs = 0;

@@ -50,7 +50,7 @@ bool inked(const OverlayRaster& overlay, float x0, float x1, float y0, float y1)
 
 }  // namespace
 
-TEST_CASE("\"32.0 min\" is drawn with its decimal point, between the 2 and the 0 on the baseline",
+TEST_CASE("the label 32.0 min has its decimal point between the 2 and the 0, on the baseline",
           "[render3d][text]") {
   const float cap = 20.0f;
   const scene3d::Scene scene = one_label("32.0 min", cap);

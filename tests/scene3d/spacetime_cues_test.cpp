@@ -261,7 +261,7 @@ TEST_CASE("a camera looking straight down has a defined, level up vector and fra
   }
 }
 
-TEST_CASE("an elevation outside (0, 90] is refused in one message naming the value and the range",
+TEST_CASE("an elevation of 0 or less or above 90 is refused, the message names value and range",
           "[scene3d][options]") {
   SpacetimeOptions options;
   options.elevation_deg = 90.0;

@@ -24,7 +24,7 @@ TEST_CASE("the Wilson interval matches Newcombe's published score intervals", "[
   }
 }
 
-TEST_CASE("the Wilson interval holds the rate, stays in [0, 1] and narrows with more runs",
+TEST_CASE("the Wilson interval holds the rate, stays within 0 to 1 and narrows with more runs",
           "[sweep][stats]") {
   double previous_width = 2.0;
   for (std::size_t n : {1u, 2u, 7u, 50u, 1000u, 100000u}) {

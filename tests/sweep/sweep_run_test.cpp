@@ -211,7 +211,7 @@ TEST_CASE("a sweep gives the same bytes on one thread and on several", "[sweep][
   }
 }
 
-TEST_CASE("a bad value is refused before any run, located in the spec; nothing is written",
+TEST_CASE("a bad value is refused before any run, located in the spec, nothing is written",
           "[sweep][run]") {
   const fs::path dir = fresh_dir("sweep-bad-value");
   test::write_study(dir, 3);

@@ -25,7 +25,7 @@ std::string error_of(const std::string& text) {
 
 }  // namespace
 
-TEST_CASE("a spec names scenarios, seeds and a grid; paths resolve against its folder",
+TEST_CASE("a spec names scenarios, seeds and a grid, paths resolve against its folder",
           "[sweep][spec]") {
   const io::SweepSpec s = load(R"(title: R and margin
 scenarios: [../scenarios/tian2015-scenario1.yaml, embedded, "embedded:imazu-01.yaml", /abs/x.yaml]
@@ -59,7 +59,7 @@ check: {max_violation_rate: 0.02, statistic: wilson_upper, colreg: true}
   CHECK(sets[5] == std::vector<std::string>{"600", "1.0"});
 }
 
-TEST_CASE("a spec without vary runs one parameter set; seeds as a list or one number",
+TEST_CASE("a spec without vary runs one parameter set, seeds as a list or one number",
           "[sweep][spec]") {
   const io::SweepSpec s = load("scenarios: a.yaml\nseeds: [9, 3, 12]\n");
   CHECK(s.seeds == std::vector<std::uint64_t>{9, 3, 12});

@@ -1,15 +1,16 @@
 #pragma once
 // The one way work is spread over threads: a batch of n independent jobs on k threads, either
 // unordered (run_parallel: every job runs, each job's exception is kept) or consumed in order on
-// the calling thread (run_ordered: a video encoder takes frame k only after frame k - 1). Both
-// start their threads through detail::ThreadGroup and hand out job indices the same way; there is
-// no long-lived pool, because every batch here is short and the threads cost microseconds next
-// to a job of milliseconds.
+// the calling thread (run_ordered: a video encoder takes frame k only after frame k - 1), or jobs
+// that add jobs (JobQueue: a scenario's figures, queued once it is simulated). All start their
+// threads through detail::ThreadGroup; there is no long-lived pool, because every batch here is
+// short and the threads cost microseconds next to a job of milliseconds.
 
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
 #include <cstddef>
+#include <deque>
 #include <exception>
 #include <functional>
 #include <mutex>
@@ -77,6 +78,37 @@ void run_parallel(std::size_t n, std::size_t threads, Job job) {
     if (e) std::rethrow_exception(e);
   }
 }
+
+/// Jobs that may add jobs, run on up to `threads` threads until none is queued or running.
+/// A job's parts (add_next) go to the thread that runs it and come before its other work: each
+/// thread finishes what it started, on memory it allocated (a free from another thread takes
+/// the allocating thread's malloc lock), before it starts a new job. A thread with nothing of
+/// its own and nothing new takes another thread's parts, so no core idles while work is left.
+class JobQueue {
+ public:
+  using Job = std::function<void()>;
+
+  /// Queued after every job queued so far.
+  void add(Job job);
+  /// From a running job: queued, in this order, before the other work of the calling thread.
+  /// From elsewhere: before every job queued so far.
+  void add_next(std::vector<Job> jobs);
+  /// Runs the queue dry, the calling thread one of the threads. A job that throws ends nothing
+  /// else: the first exception is rethrown once every job has run.
+  void run(std::size_t threads);
+
+ private:
+  void work(std::size_t worker);
+  std::optional<Job> take(std::size_t worker);
+
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<Job> shared_;
+  std::vector<std::deque<Job>> own_;  ///< each worker's parts of the jobs it ran
+  std::size_t running_ = 0;
+  bool stop_ = false;
+  std::exception_ptr error_;
+};
 
 /// For i = 0..n−1: produce(i, value) fills a value on one of `threads` worker threads;
 /// consume(i, value) sees the values in order of i on the calling thread. Workers run ahead of

@@ -39,8 +39,13 @@ class StagedFolder {
 
   /// Where to write.
   const std::filesystem::path& path() const { return staging_; }
-  /// Moves the staging folder to the target, replacing what was there, and syncs the parent.
+  /// sync(), then publish().
   void commit();
+  /// Puts the files written so far on disk: one sync of the staging folder's filesystem.
+  void sync() const;
+  /// Moves the staging folder to the target, replacing what was there, and syncs the parent.
+  /// Files not yet synced may be lost in a crash: call after sync().
+  void publish();
 
  private:
   std::filesystem::path target_;
