@@ -1,0 +1,92 @@
+// vochart starts itself once more with glibc's huge-page heaps asked for (src/cli/main.cpp),
+// keeping the tunables a user set and a choice of theirs about this one.
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "support/cli_run.hpp"
+#include "vochart/io/safe_write.hpp"
+
+using namespace vochart;
+using namespace vochart::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+// GLIBC_TUNABLES in the environment the process `pid` runs with now, if set.
+std::optional<std::string> tunables_of(pid_t pid) {
+  const std::string all = slurp("/proc/" + std::to_string(pid) + "/environ");
+  const std::string key = "GLIBC_TUNABLES=";
+  for (std::size_t at = 0; at < all.size(); at = all.find('\0', at) + 1) {
+    if (all.compare(at, key.size(), key) == 0) {
+      return all.substr(at + key.size(), all.find('\0', at) - at - key.size());
+    }
+    if (all.find('\0', at) == std::string::npos) break;
+  }
+  return std::nullopt;
+}
+
+// Starts `vochart report` into `out` while this process holds the folder's lock, waits until
+// it says it waits, and returns its GLIBC_TUNABLES then (the restart, if any, is done by then).
+std::optional<std::string> tunables_while_waiting(const fs::path& dir, const char* tunables) {
+  static int run = 0;
+  const fs::path err_file = dir / ("err-" + std::to_string(++run) + ".txt");
+  const io::OutputLock lock(dir / "out");
+  const pid_t child = ::fork();
+  if (child == 0) {
+    if (tunables != nullptr) {
+      ::setenv("GLIBC_TUNABLES", tunables, 1);
+    } else {
+      ::unsetenv("GLIBC_TUNABLES");
+    }
+    const int err = ::open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int null = ::open("/dev/null", O_RDWR);
+    ::dup2(err, 2);
+    ::dup2(null, 1);
+    const std::string scenario = std::string(source_dir()) + "/scenarios/tian2015-scenario1.yaml";
+    const std::string out = (dir / "out").string();
+    ::execl(binary(), "vochart", "report", scenario.c_str(), "--no-replay", "-o", out.c_str(),
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  std::optional<std::string> seen;
+  bool waiting = false;
+  for (int i = 0; i < 400 && !waiting; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    waiting = slurp(err_file).find("waiting for another vochart run") != std::string::npos;
+  }
+  CHECK(waiting);
+  if (waiting) seen = tunables_of(child);
+  return seen;  // the lock goes, the report runs
+}
+
+}  // namespace
+
+TEST_CASE("vochart restarts once with huge-page heaps and keeps the user's tunables",
+          "[cli][start-up]") {
+#if defined(__SANITIZE_ADDRESS__)
+  WARN("under AddressSanitizer glibc's malloc is not used, and vochart does not restart");
+#else
+  const fs::path dir = fresh_dir("restart");
+  CHECK(tunables_while_waiting(dir, nullptr) == "glibc.malloc.hugetlb=1");
+  // glibc ends the string it parsed after the first tunable in place (the process's own copy
+  // holds all), so /proc shows the user's tunable kept in front of the one added.
+  CHECK(tunables_while_waiting(dir, "glibc.malloc.tcache_count=7") ==
+        "glibc.malloc.tcache_count=7");
+  // A choice about this tunable is the user's: no restart.
+  CHECK(tunables_while_waiting(dir, "glibc.malloc.hugetlb=0") == "glibc.malloc.hugetlb=0");
+  int status = 0;
+  while (::wait(&status) > 0) CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 0));
+  CHECK(fs::is_regular_file(dir / "out/tian2015-scenario1/index.html"));
+  fs::remove_all(dir);
+#endif
+}
