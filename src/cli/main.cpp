@@ -1,6 +1,7 @@
 // vochart: the command line. All of it lives in src/cli; this only hands over, after tuning
 // glibc's malloc for runs that take and free hundreds of megabytes.
 #include <malloc.h>
+#include <sys/auxv.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -8,17 +9,7 @@
 #include <string_view>
 
 #include "app.hpp"
-
-#if defined(__SANITIZE_ADDRESS__)
-#define VOCHART_OWN_MALLOC 0
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define VOCHART_OWN_MALLOC 0
-#endif
-#endif
-#ifndef VOCHART_OWN_MALLOC
-#define VOCHART_OWN_MALLOC 1
-#endif
+#include "vochart/core/sanitizers.hpp"
 
 namespace {
 
@@ -26,20 +17,22 @@ namespace {
 // glibc.malloc.hugetlb=1 is set, and it reads its tunables from the environment at start-up
 // alone. A fresh 4 KB page costs this kind of virtual machine more than the work done in it
 // (the big buffers ask for huge pages themselves, core/huge_pages.hpp), so vochart starts itself
-// once more with the tunable added: a report of scenario 1 took 0.20 s instead of 0.27 s, the
-// default job 3.03 s instead of 3.10 s; the restart costs about 5 ms. A GLIBC_TUNABLES that
-// names the tunable already (the user's choice, or the restart) is left alone, so it happens
-// once; where the restart fails, the run goes on as it is.
+// once more with the tunable added: a report of scenario 1 took 0.21 s instead of 0.27 s, the
+// default job 0.13 s less CPU; the restart costs about 7 ms. It happens once: not when
+// GLIBC_TUNABLES names the tunable already (the user's choice, or the restart), not for a
+// set-user-ID start (glibc would drop the tunable, and the restart would repeat), not when the
+// program was started through the dynamic loader (/proc/self/exe is the loader then), and not
+// under a sanitizer's malloc. Where the restart fails, the run goes on as it is.
 void restart_with_huge_page_heaps(char** argv) {
-#if defined(__GLIBC__) && VOCHART_OWN_MALLOC
+#if defined(__GLIBC__)
+  if (vochart::kSanitizerMalloc || ::getauxval(AT_SECURE) != 0 || ::getauxval(AT_BASE) == 0) return;
   constexpr std::string_view kTunable = "glibc.malloc.hugetlb";
   const char* current = std::getenv("GLIBC_TUNABLES");
   if (current != nullptr && std::string_view(current).find(kTunable) != std::string_view::npos)
     return;
   const std::string before = current != nullptr ? current : "";
-  std::string tunables = before;
-  if (!tunables.empty()) tunables += ':';
-  tunables.append(kTunable).append("=1");
+  std::string tunables = std::string(kTunable) + "=1";
+  if (!before.empty()) tunables.append(":").append(before);
   if (::setenv("GLIBC_TUNABLES", tunables.c_str(), 1) != 0) return;
   ::execv("/proc/self/exe", argv);
   if (current != nullptr) {

@@ -84,11 +84,17 @@ void JobQueue::run(std::size_t threads) {
     }
     changed_.notify_all();
   };
-  {
+  try {
     detail::ThreadGroup helpers(
         threads - 1, [&] { work(next_worker++); }, halt);
     work(0);
     helpers.join();
+  } catch (...) {  // a thread could not be started: the batch is dropped whole
+    const std::lock_guard lock(mutex_);
+    shared_.clear();
+    own_.clear();
+    error_ = nullptr;
+    throw;
   }
   const std::lock_guard lock(mutex_);
   own_.clear();

@@ -118,6 +118,7 @@ struct ReportWork {
   std::function<void(StagedReport&)> done;  ///< called with the written report
   std::exception_ptr* error = nullptr;      ///< where a failure goes
   std::mutex error_mutex;
+  std::size_t error_step = 0;  ///< the step *error comes from: the lowest that failed
 
   std::chrono::steady_clock::time_point start;
   StagedReport staged;
@@ -127,9 +128,14 @@ struct ReportWork {
   report::ScenarioPage page;
   std::atomic<std::size_t> left{0};  ///< artifact jobs not yet done
 
-  void fail(std::exception_ptr e) {
+  // The failure of step `step` (0 the simulation, 1 + i artifact i, then the page): of several,
+  // the lowest step's is kept, whichever thread failed first.
+  void fail(std::exception_ptr e, std::size_t step) {
     const std::lock_guard lock(error_mutex);
-    if (!*error) *error = std::move(e);
+    if (!*error || step < error_step) {
+      *error = std::move(e);
+      error_step = step;
+    }
   }
   bool failed() {
     const std::lock_guard lock(error_mutex);
@@ -216,7 +222,7 @@ void queue_report(JobQueue& jobs, const std::shared_ptr<ReportWork>& work) {
       const SimResult& r = w.staged.report.result;
       w.figures = scenario_figures(r, r.keyframes, chart::figure_preset("double"));
     } catch (...) {
-      w.fail(std::current_exception());
+      w.fail(std::current_exception(), 0);
       return;
     }
     const std::size_t n = kFigureJobs + w.figures.size();
@@ -227,13 +233,13 @@ void queue_report(JobQueue& jobs, const std::shared_ptr<ReportWork>& work) {
         try {
           write_artifact(*work, i);
         } catch (...) {
-          work->fail(std::current_exception());
+          work->fail(std::current_exception(), 1 + i);
         }
         if (work->left.fetch_sub(1) != 1 || work->failed()) return;
         try {
           write_page(*work);
         } catch (...) {
-          work->fail(std::current_exception());
+          work->fail(std::current_exception(), 1 + work->figures.size() + kFigureJobs);
         }
       });
     }
@@ -296,11 +302,11 @@ BatchOutcome run_batch(const std::vector<ScenarioInput>& inputs, const ReportSet
   }
   // The disk's work overlaps the next scenarios': the threads stage, another thread commits.
   io::CommitQueue commits;
-  std::vector<std::exception_ptr> errors(inputs.size());
+  // Each scenario's failure, from its jobs or from its commit: the lowest-numbered is thrown.
+  std::vector<std::exception_ptr> errors(inputs.size()), commit_errors(inputs.size());
   for (const std::size_t i : longest_first(inputs)) {
     std::shared_ptr<ReportWork> work = report_work(inputs[i], settings, templates, errors[i]);
     work->done = [&, i](StagedReport& staged) {
-      commits.push(std::move(staged.folder));
       ScenarioReport& report = staged.report;
       // The page is written: keep the facts, release the history (its memory too: `= {}` would
       // assign an empty list and keep the capacity, tens of megabytes per scenario).
@@ -309,27 +315,31 @@ BatchOutcome run_batch(const std::vector<ScenarioInput>& inputs, const ReportSet
         progress(inputs.size(), fmt::format("{} {}", report.result.scenario.name,
                                             verdict_status_name(report.result.verdict.status)));
       }
+      commits.push(std::move(staged.folder), &commit_errors[i]);
       outcome.reports[i] = std::move(report);
     };
     queue_report(jobs, work);
   }
   jobs.run(threads);
-  for (const std::exception_ptr& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
-
+  const bool computed = std::none_of(errors.begin(), errors.end(),
+                                     [](const std::exception_ptr& e) { return e != nullptr; });
   std::vector<report::BatchEntry> entries;
-  for (const ScenarioReport& r : outcome.reports) {
-    entries.push_back({&r.result, "", r.folder, r.thumbnail_data_uri, r.run_time_s});
-    outcome.failed += r.result.verdict.pass() ? 0 : 1;
+  std::string summary, junit, index;
+  if (computed) {  // made while the last folders are committed, written once they are
+    for (const ScenarioReport& r : outcome.reports) {
+      entries.push_back({&r.result, "", r.folder, r.thumbnail_data_uri, r.run_time_s});
+      outcome.failed += r.result.verdict.pass() ? 0 : 1;
+    }
+    for (std::size_t i = 0; i < inputs.size(); ++i) entries[i].origin = inputs[i].origin;
+    summary = report::batch_summary_json(entries, tool_version());
+    junit = report::junit_xml(entries, settings.junit_times);
+    index = report::render_index_page(entries, templates, "vochart scenarios", tool_version());
   }
-  for (std::size_t i = 0; i < inputs.size(); ++i) entries[i].origin = inputs[i].origin;
-  // Made while the last folders are committed, written once they are.
-  const std::string summary = report::batch_summary_json(entries, tool_version());
-  const std::string junit = report::junit_xml(entries, settings.junit_times);
-  const std::string index =
-      report::render_index_page(entries, templates, "vochart scenarios", tool_version());
   commits.finish();
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    if (errors[i]) std::rethrow_exception(errors[i]);
+    if (commit_errors[i]) std::rethrow_exception(commit_errors[i]);
+  }
   io::write_file_atomic(settings.output_dir / "summary.json", summary);
   io::write_file_atomic(settings.output_dir / "junit.xml", junit);
   outcome.index = settings.output_dir / "index.html";

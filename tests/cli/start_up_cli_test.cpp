@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "support/cli_run.hpp"
+#include "vochart/core/sanitizers.hpp"
 #include "vochart/io/safe_write.hpp"
 
 using namespace vochart;
@@ -73,20 +74,39 @@ std::optional<std::string> tunables_while_waiting(const fs::path& dir, const cha
 
 TEST_CASE("vochart restarts once with huge-page heaps and keeps the user's tunables",
           "[cli][start-up]") {
-#if defined(__SANITIZE_ADDRESS__)
-  WARN("under AddressSanitizer glibc's malloc is not used, and vochart does not restart");
-#else
+  if (kSanitizerMalloc) {
+    WARN("a sanitizer's malloc is not glibc's: vochart does not restart");
+    return;
+  }
   const fs::path dir = fresh_dir("restart");
   CHECK(tunables_while_waiting(dir, nullptr) == "glibc.malloc.hugetlb=1");
-  // glibc ends the string it parsed after the first tunable in place (the process's own copy
-  // holds all), so /proc shows the user's tunable kept in front of the one added.
-  CHECK(tunables_while_waiting(dir, "glibc.malloc.tcache_count=7") ==
-        "glibc.malloc.tcache_count=7");
+  // The added tunable goes first. glibc 2.36 ends the string it parsed after the first tunable
+  // in place (the process's own copy keeps all), so /proc may show only a prefix of it.
+  const std::string full = "glibc.malloc.hugetlb=1:glibc.malloc.tcache_count=7";
+  const std::optional<std::string> shown =
+      tunables_while_waiting(dir, "glibc.malloc.tcache_count=7");
+  REQUIRE(shown.has_value());
+  CHECK((*shown == full || full.rfind(*shown + ":", 0) == 0));
   // A choice about this tunable is the user's: no restart.
   CHECK(tunables_while_waiting(dir, "glibc.malloc.hugetlb=0") == "glibc.malloc.hugetlb=0");
   int status = 0;
   while (::wait(&status) > 0) CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 0));
   CHECK(fs::is_regular_file(dir / "out/tian2015-scenario1/index.html"));
   fs::remove_all(dir);
-#endif
+}
+
+TEST_CASE("vochart started through the dynamic loader runs, without a restart", "[cli][start-up]") {
+  // /proc/self/exe is the loader then: a restart through it would run "--version" as a program.
+  const char* loader = "/lib64/ld-linux-x86-64.so.2";
+  if (!fs::exists(loader)) {
+    WARN("no " << loader << " here");
+    return;
+  }
+  const fs::path dir = fresh_dir("loader");
+  const std::string cmd = std::string(loader) + " '" + binary() + "' --version >'" +
+                          (dir / "out.txt").string() + "' 2>&1";
+  const int status = std::system(cmd.c_str());
+  CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 0));
+  CHECK(slurp(dir / "out.txt").rfind("vochart ", 0) == 0);
+  fs::remove_all(dir);
 }

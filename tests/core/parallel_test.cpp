@@ -1,5 +1,6 @@
 #include "vochart/core/parallel.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <catch2/catch.hpp>
 #include <chrono>
@@ -212,34 +213,54 @@ TEST_CASE("a job's parts come before new jobs, on the thread that ran it", "[cor
     jobs.run(1);
     CHECK(order == std::vector<std::string>{"a", "a1", "a2", "a2x", "b"});
   }
-  SECTION("two threads, the other one busy: the parts stay where they were made") {
-    // The long job waits until the parts have run: the thread running it cannot take them.
+  SECTION("two threads: each does its own parts before new jobs, new jobs before another's") {
+    // A job with slow parts, then quick new jobs: the other thread must take every new job
+    // before it helps with the parts, and the parts' thread must start no new job while its
+    // parts wait. Whatever the timing, the order the rule gives holds.
     JobQueue jobs;
     std::mutex mutex;
-    std::condition_variable changed;
-    int parts_done = 0;
-    std::thread::id parent;
-    std::vector<std::thread::id> part_threads;
+    struct Start {
+      std::thread::id thread;
+      std::string name;
+    };
+    std::vector<Start> starts;
+    const auto record = [&](const std::string& name) {
+      const std::lock_guard lock(mutex);
+      starts.push_back({std::this_thread::get_id(), name});
+    };
     jobs.add([&] {
-      parent = std::this_thread::get_id();
+      record("parent");
       std::vector<JobQueue::Job> parts;
-      for (int k = 0; k < 4; ++k) {
-        parts.push_back([&] {
-          const std::lock_guard lock(mutex);
-          part_threads.push_back(std::this_thread::get_id());
-          ++parts_done;
-          changed.notify_all();
+      for (int k = 0; k < 6; ++k) {
+        parts.push_back([&, k] {
+          record("part" + std::to_string(k));
+          std::this_thread::sleep_for(std::chrono::milliseconds(15));
         });
       }
       jobs.add_next(std::move(parts));
     });
-    jobs.add([&] {
-      std::unique_lock lock(mutex);
-      changed.wait_for(lock, std::chrono::seconds(10), [&] { return parts_done == 4; });
-    });
+    for (int k = 0; k < 6; ++k) {
+      jobs.add([&, k] {
+        record("new" + std::to_string(k));
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      });
+    }
     jobs.run(2);
-    REQUIRE(part_threads.size() == 4);
-    for (const std::thread::id id : part_threads) CHECK(id == parent);
+    REQUIRE(starts.size() == 13);
+    const std::thread::id parent = std::find_if(starts.begin(), starts.end(), [](const Start& s) {
+                                     return s.name == "parent";
+                                   })->thread;
+    std::size_t parts_started = 0, new_started = 0;
+    for (const Start& s : starts) {
+      INFO(s.name);
+      if (s.name.rfind("part", 0) == 0) {
+        if (s.thread != parent) CHECK(new_started == 6);  // taken only once no new job is left
+        ++parts_started;
+      } else if (s.name.rfind("new", 0) == 0) {
+        if (s.thread == parent) CHECK(parts_started == 6);  // only once its parts are all taken
+        ++new_started;
+      }
+    }
   }
 }
 

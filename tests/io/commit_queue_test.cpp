@@ -6,11 +6,15 @@
 
 #include <atomic>
 #include <catch2/catch.hpp>
+#include <chrono>
+#include <condition_variable>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "vochart/io/safe_write.hpp"
 
@@ -90,6 +94,57 @@ TEST_CASE("queued folders are all committed by finish(), each synced before its 
   fs::remove_all(dir);
 }
 
+namespace {
+
+// The commit steps in order, and a first sync held until the test lets it go.
+std::mutex g_mutex;
+std::condition_variable g_changed;
+std::vector<std::string> g_steps;
+bool g_hold_first_sync = false;
+
+void record_steps(const char* step) {
+  std::unique_lock lock(g_mutex);
+  const std::string_view name(step);
+  if (name != "folder-synced" && name != "staged") return;
+  g_steps.emplace_back(step);
+  g_changed.notify_all();
+  if (name == "folder-synced" && g_steps.size() == 1) {
+    g_changed.wait_for(lock, std::chrono::seconds(10), [] { return !g_hold_first_sync; });
+  }
+}
+
+}  // namespace
+
+TEST_CASE("folders queued while a sync runs share the next sync, and each swap follows one",
+          "[io][safe-write][staged]") {
+  const fs::path dir = fresh("rounds");
+  {
+    const std::lock_guard lock(g_mutex);
+    g_steps.clear();
+    g_hold_first_sync = true;
+  }
+  io::testing::set_fault_hook(record_steps);
+  io::CommitQueue commits;
+  commits.push(staged(dir, "first", "1"));
+  {
+    std::unique_lock lock(g_mutex);  // the committer is inside the first sync now
+    REQUIRE(g_changed.wait_for(lock, std::chrono::seconds(10), [] { return !g_steps.empty(); }));
+  }
+  for (const char* name : {"a", "b", "c"}) commits.push(staged(dir, name, name));
+  {
+    const std::lock_guard lock(g_mutex);
+    g_hold_first_sync = false;
+  }
+  g_changed.notify_all();
+  commits.finish();
+  io::testing::set_fault_hook(nullptr);
+  CHECK(g_steps == std::vector<std::string>{"folder-synced", "staged", "folder-synced", "staged",
+                                            "staged", "staged"});
+  for (const char* name : {"first", "a", "b", "c"})
+    CHECK(fs::exists(dir / name / (std::string(name) + ".txt")));
+  fs::remove_all(dir);
+}
+
 TEST_CASE("a commit error reaches finish(), and the other folders are committed",
           "[io][safe-write][staged][links]") {
   const fs::path dir = fresh("error");
@@ -107,6 +162,24 @@ TEST_CASE("a commit error reaches finish(), and the other folders are committed"
   CHECK(entries_in(dir / "elsewhere") == 0);
   CHECK(entries_in(dir) == 4);  // elsewhere, bad, first, last: the failed staging is removed
   commits.finish();             // the error was reported once
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a commit error with a slot goes to its slot, not to finish()",
+          "[io][safe-write][staged][links]") {
+  const fs::path dir = fresh("slot");
+  fs::create_directories(dir / "elsewhere");
+  io::CommitQueue commits;
+  std::exception_ptr first_error, bad_error;
+  auto bad = staged(dir, "bad", "never shown");
+  fs::create_directory_symlink(dir / "elsewhere", dir / "bad");
+  commits.push(staged(dir, "first", "1"), &first_error);
+  commits.push(std::move(bad), &bad_error);
+  CHECK_NOTHROW(commits.finish());
+  CHECK_FALSE(first_error);
+  REQUIRE(bad_error);
+  CHECK_THROWS_WITH(std::rethrow_exception(bad_error), Contains("symbolic link"));
+  CHECK(slurp(dir / "first/first.txt") == "1");
   fs::remove_all(dir);
 }
 

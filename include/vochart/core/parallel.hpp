@@ -88,13 +88,14 @@ class JobQueue {
  public:
   using Job = std::function<void()>;
 
-  /// Queued after every job queued so far.
+  /// Queued after every job queued so far: before run(), or from a running job.
   void add(Job job);
   /// From a running job: queued, in this order, before the other work of the calling thread.
   /// From elsewhere: before every job queued so far.
   void add_next(std::vector<Job> jobs);
-  /// Runs the queue dry, the calling thread one of the threads. A job that throws ends nothing
-  /// else: the first exception is rethrown once every job has run.
+  /// Runs the queue dry, the calling thread one of the threads; not from one of its own jobs.
+  /// A job that throws ends nothing else: the first exception is rethrown once every job has
+  /// run. When a thread cannot be started, the queued jobs are dropped and the error thrown.
   void run(std::size_t threads);
 
  private:
