@@ -21,11 +21,15 @@ namespace {
 // default job 0.13 s less CPU; the restart costs about 7 ms. It happens once: not when
 // GLIBC_TUNABLES names the tunable already (the user's choice, or the restart), not for a
 // set-user-ID start (glibc would drop the tunable, and the restart would repeat), not when the
-// program was started through the dynamic loader (/proc/self/exe is the loader then), and not
-// under a sanitizer's malloc. Where the restart fails, the run goes on as it is.
+// program was started through the dynamic loader (/proc/self/exe is the loader then), not
+// under a sanitizer's malloc, and not under valgrind (which follows no exec unless told, so the
+// run would leave it). Where the restart fails, the run goes on as it is.
 void restart_with_huge_page_heaps(char** argv) {
 #if defined(__GLIBC__)
   if (vochart::kSanitizerMalloc || ::getauxval(AT_SECURE) != 0 || ::getauxval(AT_BASE) == 0) return;
+  const char* preload = std::getenv("LD_PRELOAD");
+  if (preload != nullptr && std::string_view(preload).find("vgpreload") != std::string_view::npos)
+    return;
   constexpr std::string_view kTunable = "glibc.malloc.hugetlb";
   const char* current = std::getenv("GLIBC_TUNABLES");
   if (current != nullptr && std::string_view(current).find(kTunable) != std::string_view::npos)

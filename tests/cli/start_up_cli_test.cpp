@@ -38,7 +38,8 @@ std::optional<std::string> tunables_of(pid_t pid) {
 
 // Starts `vochart report` into `out` while this process holds the folder's lock, waits until
 // it says it waits, and returns its GLIBC_TUNABLES then (the restart, if any, is done by then).
-std::optional<std::string> tunables_while_waiting(const fs::path& dir, const char* tunables) {
+std::optional<std::string> tunables_while_waiting(const fs::path& dir, const char* tunables,
+                                                  const char* preload = nullptr) {
   static int run = 0;
   const fs::path err_file = dir / ("err-" + std::to_string(++run) + ".txt");
   const io::OutputLock lock(dir / "out");
@@ -49,6 +50,7 @@ std::optional<std::string> tunables_while_waiting(const fs::path& dir, const cha
     } else {
       ::unsetenv("GLIBC_TUNABLES");
     }
+    if (preload != nullptr) ::setenv("LD_PRELOAD", preload, 1);
     const int err = ::open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int null = ::open("/dev/null", O_RDWR);
     ::dup2(err, 2);
@@ -89,6 +91,8 @@ TEST_CASE("vochart restarts once with huge-page heaps and keeps the user's tunab
   CHECK((*shown == full || full.rfind(*shown + ":", 0) == 0));
   // A choice about this tunable is the user's: no restart.
   CHECK(tunables_while_waiting(dir, "glibc.malloc.hugetlb=0") == "glibc.malloc.hugetlb=0");
+  // Under valgrind (its preload named; the loader skips a missing file) the run stays put.
+  CHECK_FALSE(tunables_while_waiting(dir, nullptr, "/nonexistent/vgpreload_core-amd64-linux.so"));
   int status = 0;
   while (::wait(&status) > 0) CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 0));
   CHECK(fs::is_regular_file(dir / "out/tian2015-scenario1/index.html"));
