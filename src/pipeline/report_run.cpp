@@ -300,10 +300,11 @@ BatchOutcome run_batch(const std::vector<ScenarioInput>& inputs, const ReportSet
       }
     });
   }
+  // Each scenario's failure, from its jobs or from its commit: the lowest-numbered is thrown.
+  // Declared before the commit queue, whose destructor may still write commit errors.
+  std::vector<std::exception_ptr> errors(inputs.size()), commit_errors(inputs.size());
   // The disk's work overlaps the next scenarios': the threads stage, another thread commits.
   io::CommitQueue commits;
-  // Each scenario's failure, from its jobs or from its commit: the lowest-numbered is thrown.
-  std::vector<std::exception_ptr> errors(inputs.size()), commit_errors(inputs.size());
   for (const std::size_t i : longest_first(inputs)) {
     std::shared_ptr<ReportWork> work = report_work(inputs[i], settings, templates, errors[i]);
     work->done = [&, i](StagedReport& staged) {

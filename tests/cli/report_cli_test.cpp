@@ -52,7 +52,9 @@ TEST_CASE("batch writes index.html, summary.json and junit.xml and checks outcom
   CHECK_THAT(index, Contains("href=\"collide/index.html\"") &&
                         Contains("href=\"tian2015-scenario2/index.html\""));
   CHECK_THAT(index, Contains("data:image/png;base64,"));  // thumbnails
-  CHECK(run_vochart("batch in/paper2.yaml -o out2", dir).exit_code == 0);
+  const Run one = run_vochart("batch in/paper2.yaml -o out2", dir);
+  INFO(one.err);
+  CHECK(one.exit_code == 0);
   fs::remove_all(dir);
 }
 
