@@ -2,8 +2,6 @@
 // by the folders queued together, errors kept for finish(), nothing left uncommitted.
 #include "vochart/io/commit_queue.hpp"
 
-#include <unistd.h>
-
 #include <atomic>
 #include <catch2/catch.hpp>
 #include <chrono>
@@ -16,26 +14,16 @@
 #include <string_view>
 #include <vector>
 
+#include "support/files.hpp"
 #include "vochart/io/safe_write.hpp"
 
 using namespace vochart;
+using vochart::test::fresh_dir;
+using vochart::test::slurp;
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 
 namespace {
-
-fs::path fresh(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("vochart-commits-" + std::to_string(::getpid()) + "-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
 
 std::size_t entries_in(const fs::path& dir) {
   std::size_t n = 0;
@@ -51,6 +39,15 @@ std::unique_ptr<io::StagedFolder> staged(const fs::path& dir, const std::string&
   return folder;
 }
 
+// A staged folder "bad" whose target became a link to dir/elsewhere after it was made: its swap
+// is refused.
+std::unique_ptr<io::StagedFolder> refused_at_swap(const fs::path& dir) {
+  fs::create_directories(dir / "elsewhere");
+  auto bad = staged(dir, "bad", "never shown");
+  fs::create_directory_symlink(dir / "elsewhere", dir / "bad");
+  return bad;
+}
+
 std::atomic<int> g_syncs{0}, g_swaps{0};
 
 void count_steps(const char* step) {
@@ -62,7 +59,7 @@ void count_steps(const char* step) {
 
 TEST_CASE("queued folders are all committed by finish(), each synced before its swap",
           "[io][safe-write][staged]") {
-  const fs::path dir = fresh("all");
+  const fs::path dir = fresh_dir("all");
   fs::create_directories(dir / "r3");
   std::ofstream(dir / "r3/old.txt") << "old";
   g_syncs = 0;
@@ -117,7 +114,7 @@ void record_steps(const char* step) {
 
 TEST_CASE("folders queued while a sync runs share the next sync, and each swap follows one",
           "[io][safe-write][staged]") {
-  const fs::path dir = fresh("rounds");
+  const fs::path dir = fresh_dir("rounds");
   {
     const std::lock_guard lock(g_mutex);
     g_steps.clear();
@@ -147,11 +144,9 @@ TEST_CASE("folders queued while a sync runs share the next sync, and each swap f
 
 TEST_CASE("a commit error reaches finish(), and the other folders are committed",
           "[io][safe-write][staged][links]") {
-  const fs::path dir = fresh("error");
-  fs::create_directories(dir / "elsewhere");
+  const fs::path dir = fresh_dir("error");
   io::CommitQueue commits;
-  auto bad = staged(dir, "bad", "never shown");
-  fs::create_directory_symlink(dir / "elsewhere", dir / "bad");  // planted before the swap
+  auto bad = refused_at_swap(dir);
   commits.push(staged(dir, "first", "1"));
   commits.push(std::move(bad));
   commits.push(staged(dir, "last", "3"));
@@ -167,12 +162,10 @@ TEST_CASE("a commit error reaches finish(), and the other folders are committed"
 
 TEST_CASE("a commit error with a slot goes to its slot, not to finish()",
           "[io][safe-write][staged][links]") {
-  const fs::path dir = fresh("slot");
-  fs::create_directories(dir / "elsewhere");
+  const fs::path dir = fresh_dir("slot");
   io::CommitQueue commits;
   std::exception_ptr first_error, bad_error;
-  auto bad = staged(dir, "bad", "never shown");
-  fs::create_directory_symlink(dir / "elsewhere", dir / "bad");
+  auto bad = refused_at_swap(dir);
   commits.push(staged(dir, "first", "1"), &first_error);
   commits.push(std::move(bad), &bad_error);
   CHECK_NOTHROW(commits.finish());
@@ -186,7 +179,7 @@ TEST_CASE("a commit error with a slot goes to its slot, not to finish()",
 TEST_CASE("a commit queue left without finish() still commits what it holds",
           "[io][safe-write][staged]") {
   // A batch that fails on one scenario keeps the folders of the scenarios done before.
-  const fs::path dir = fresh("unwind");
+  const fs::path dir = fresh_dir("unwind");
   {
     io::CommitQueue commits;
     for (int i = 0; i < 3; ++i) commits.push(staged(dir, "s" + std::to_string(i), "done"));

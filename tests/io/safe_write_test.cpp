@@ -16,28 +16,18 @@
 #include <thread>
 #include <vector>
 
+#include "support/files.hpp"
 #include "support/temp_path.hpp"
 #include "vochart/core/errors.hpp"
 
 using namespace vochart;
+using vochart::test::fresh_dir;
+using vochart::test::slurp;
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 using Catch::Matchers::StartsWith;
 
 namespace {
-
-fs::path fresh(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("vochart-safe-" + std::to_string(::getpid()) + "-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
 
 void put(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 
@@ -90,7 +80,7 @@ void record_temp_name(const char* step) {
 
 TEST_CASE("a file is written whole and replaced whole, leaving no temporary file",
           "[io][safe-write]") {
-  const fs::path dir = fresh("whole");
+  const fs::path dir = fresh_dir("whole");
   io::write_file_atomic(dir / "sub/a.txt", "first");
   CHECK(slurp(dir / "sub/a.txt") == "first");
   io::write_file_atomic(dir / "sub/a.txt", std::string(100000, 'x'));
@@ -107,7 +97,7 @@ TEST_CASE("a file is written whole and replaced whole, leaving no temporary file
 
 TEST_CASE("a symbolic link at the destination is refused and what it points at is untouched",
           "[io][safe-write][links]") {
-  const fs::path dir = fresh("link");
+  const fs::path dir = fresh_dir("link");
   put(dir / "outside.txt", "precious");
   fs::create_symlink(dir / "outside.txt", dir / "out.csv");
   CHECK_THROWS_WITH(io::write_file_atomic(dir / "out.csv", "evil"),
@@ -160,7 +150,7 @@ TEST_CASE("temporary names are unpredictable, so links planted at the old names 
 
 TEST_CASE("errors name the system's reason, not the success of a later cleanup",
           "[io][safe-write][errors]") {
-  const fs::path dir = fresh("errno");
+  const fs::path dir = fresh_dir("errno");
   fs::create_directories(dir / "index.html/inner");
   CHECK_THROWS_WITH(io::write_file_atomic(dir / "index.html", "page"), Contains("is a folder"));
   put(dir / "plain", "x");
@@ -187,7 +177,7 @@ TEST_CASE("errors name the system's reason, not the success of a later cleanup",
 
 TEST_CASE("a writer killed before its rename leaves the old file, and the next run cleans up",
           "[io][safe-write][interrupt]") {
-  const fs::path dir = fresh("kill-file");
+  const fs::path dir = fresh_dir("kill-file");
   io::write_file_atomic(dir / "summary.json", "old");
   CHECK(run_until_step("file-written",
                        [&] { io::write_file_atomic(dir / "summary.json", "new"); }) == 42);
@@ -202,7 +192,7 @@ TEST_CASE("a staged folder replaces the old one whole, or not at all", "[io][saf
   for (bool two_renames : {false, true}) {
     INFO("two renames " << two_renames);
     io::testing::force_two_renames(two_renames);
-    const fs::path dir = fresh("staged");
+    const fs::path dir = fresh_dir("staged");
     {
       io::StagedFolder first(dir / "report");
       io::write_file_atomic(first.path() / "a.txt", "1");
@@ -244,7 +234,7 @@ void count_syncs(const char* step) {
 
 TEST_CASE("files of a staged folder are synced once, at the commit, other files each",
           "[io][safe-write][staged]") {
-  const fs::path dir = fresh("sync-once");
+  const fs::path dir = fresh_dir("sync-once");
   g_file_syncs = 0;
   g_folder_syncs = 0;
   io::testing::set_fault_hook(count_syncs);
@@ -275,7 +265,7 @@ TEST_CASE("files of a staged folder are synced once, at the commit, other files 
 
 TEST_CASE("a staged folder never replaces or writes through a symbolic link",
           "[io][safe-write][links][staged]") {
-  const fs::path dir = fresh("staged-link");
+  const fs::path dir = fresh_dir("staged-link");
   fs::create_directories(dir / "elsewhere");
   put(dir / "elsewhere/keep.txt", "precious");
   fs::create_directory_symlink(dir / "elsewhere", dir / "report");
@@ -303,7 +293,7 @@ TEST_CASE("a run killed at any step of a folder swap leaves a complete folder af
   for (const Case& c : {Case{"staged", false, "old"}, Case{"swapped", false, "new"},
                         Case{"staged", true, "old"}, Case{"old-moved", true, "old"}}) {
     INFO(c.step << (c.two_renames ? " (two renames)" : ""));
-    const fs::path dir = fresh("kill-folder");
+    const fs::path dir = fresh_dir("kill-folder");
     {
       io::StagedFolder s(dir / "report");
       io::write_file_atomic(s.path() / "a.txt", "old");
@@ -325,7 +315,7 @@ TEST_CASE("a run killed at any step of a folder swap leaves a complete folder af
 }
 
 TEST_CASE("cleanup removes only what dead writers left", "[io][safe-write][stale]") {
-  const fs::path dir = fresh("stale");
+  const fs::path dir = fresh_dir("stale");
   const std::string dead = std::to_string(dead_pid());
   fs::create_directories(dir / (".report.staging-" + dead + "-abcd1234") / "frames");
   fs::create_directories(dir / (".report.partial-" + dead + "-0"));  // 0.1's staging name
@@ -346,7 +336,7 @@ TEST_CASE("cleanup removes only what dead writers left", "[io][safe-write][stale
 
 TEST_CASE("concurrent writers of one file leave one whole version and readers see only whole ones",
           "[io][safe-write][concurrency]") {
-  const fs::path dir = fresh("concurrent");
+  const fs::path dir = fresh_dir("concurrent");
   const fs::path file = dir / "summary.json";
   auto version = [](int writer) { return std::string(20000 + writer * 1000, char('a' + writer)); };
   io::write_file_atomic(file, version(0));
@@ -375,7 +365,7 @@ TEST_CASE("concurrent writers of one file leave one whole version and readers se
 }
 
 TEST_CASE("a second run on the same output folder waits for the first", "[io][safe-write][lock]") {
-  const fs::path dir = fresh("lock");
+  const fs::path dir = fresh_dir("lock");
   int ready[2];
   REQUIRE(::pipe(ready) == 0);
   const pid_t child = ::fork();

@@ -12,8 +12,8 @@
 #include <string>
 #include <utility>
 
+#include "support/files.hpp"
 #include "support/paths.hpp"
-#include "support/temp_path.hpp"
 
 namespace vochart::test {
 
@@ -22,11 +22,6 @@ struct Run {
   std::string out;
   std::string err;
 };
-
-inline std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
 
 /// Runs `vochart <args>` in `cwd`.
 inline Run run_vochart(const std::string& args, const std::filesystem::path& cwd) {
@@ -38,15 +33,6 @@ inline Run run_vochart(const std::string& args, const std::filesystem::path& cwd
   std::filesystem::remove(out);
   std::filesystem::remove(err);
   return r;
-}
-
-/// An empty folder of that name under the temporary folder, private to this test process (test
-/// runs of several builds on one machine do not share it).
-inline std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = temp_path(name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
 }
 
 /// A head-on encounter that the own ship sees too late (action range 400 m): it enters TS1's
