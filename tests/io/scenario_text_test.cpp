@@ -11,6 +11,7 @@
 #include <future>
 
 #include "io/loader_fixture.hpp"
+#include "support/temp_path.hpp"
 #include "vochart/core/errors.hpp"
 #include "vochart/io/limits.hpp"
 #include "vochart/io/scenario_loader.hpp"
@@ -22,12 +23,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("vochart-text-test-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir / name;
-}
+fs::path scratch(const std::string& name) { return temp_path("text-" + name); }
 
 void write(const fs::path& file, const std::string& text) {
   std::ofstream(file, std::ios::binary) << text;
