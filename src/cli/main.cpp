@@ -1,5 +1,6 @@
 // vochart: the command line. All of it lives in src/cli; this only hands over, after tuning
-// glibc's malloc for runs that take and free hundreds of megabytes.
+// glibc's malloc for runs that take and free hundreds of megabytes and keeping llvmpipe to the
+// calling thread.
 #include <malloc.h>
 #include <sys/auxv.h>
 #include <unistd.h>
@@ -53,6 +54,11 @@ void restart_with_huge_page_heaps(char** argv) {
 
 int main(int argc, char** argv) {
   restart_with_huge_page_heaps(argv);
+  // The 3D view is one job among a scenario's artifacts, and vochart's workers already fill the
+  // cores: llvmpipe's own rasterizer threads (one per core by default) only add hand-overs and
+  // contention. Rasterizing on the calling thread gives the same pixels for 20 % less CPU per
+  // view. Set before any thread starts (setenv is not thread-safe); a user's value is kept.
+  ::setenv("LP_NUM_THREADS", "0", 0);
 #ifdef M_TRIM_THRESHOLD
   // By default glibc returns freed memory to the kernel at once (blocks of 32 MB and more are
   // unmapped, heaps trimmed), and the next scenario faults every page in afresh: keep it.

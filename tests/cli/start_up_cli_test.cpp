@@ -1,5 +1,6 @@
 // vochart starts itself once more with glibc's huge-page heaps asked for (src/cli/main.cpp),
-// keeping the tunables a user set and a choice of theirs about this one.
+// keeping the tunables a user set and a choice of theirs about this one; and it keeps llvmpipe's
+// rasterizer on the calling thread unless the user set LP_NUM_THREADS.
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -112,5 +113,38 @@ TEST_CASE("vochart started through the dynamic loader runs, without a restart", 
   const int status = std::system(cmd.c_str());
   CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 0));
   CHECK(slurp(dir / "out.txt").rfind("vochart ", 0) == 0);
+  fs::remove_all(dir);
+}
+
+namespace {
+
+// LP_NUM_THREADS as the processes vochart starts see it: `vochart animate` runs a stand-in
+// ffmpeg, first on PATH, that writes down its environment.
+std::string lp_threads_seen_by_ffmpeg(const fs::path& dir, const char* user_value) {
+  const fs::path bin = dir / "bin";
+  fs::create_directories(bin);
+  const fs::path seen = dir / "seen.txt";
+  fs::remove(seen);
+  {
+    std::ofstream script(bin / "ffmpeg");
+    script << "#!/bin/sh\nprintf '%s' \"${LP_NUM_THREADS-unset}\" >'" << seen.string()
+           << "'\ncat >/dev/null\n";
+  }
+  fs::permissions(bin / "ffmpeg", fs::perms::owner_all);
+  const std::string scenario = std::string(source_dir()) + "/scenarios/tian2015-scenario1.yaml";
+  const std::string set = user_value ? std::string("LP_NUM_THREADS=") + user_value + " " : "";
+  const std::string cmd = "cd '" + dir.string() + "' && unset LP_NUM_THREADS; " + set + "PATH='" +
+                          bin.string() + "':\"$PATH\" '" + binary() + "' animate '" + scenario +
+                          "' --every 300 --size 320x240 --format mp4 -o out >/dev/null 2>&1";
+  (void)std::system(cmd.c_str());  // the stand-in writes no video: the run may fail after
+  return slurp(seen);
+}
+
+}  // namespace
+
+TEST_CASE("vochart keeps llvmpipe on the calling thread unless the user chose", "[cli][start-up]") {
+  const fs::path dir = fresh_dir("llvmpipe-threads");
+  CHECK(lp_threads_seen_by_ffmpeg(dir, nullptr) == "0");
+  CHECK(lp_threads_seen_by_ffmpeg(dir, "3") == "3");
   fs::remove_all(dir);
 }
