@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <set>
 
 #include "embedded.hpp"
 #include "vochart/core/errors.hpp"
@@ -53,19 +54,31 @@ void assign_folders(std::vector<ScenarioInput>& loaded) {
   for (std::size_t i = 0; i < loaded.size(); ++i) loaded[i].folder = folders[i];
 }
 
+// What makes two arguments the same scenario: the file itself, however it is spelt (relative,
+// with "..", through a link), or the embedded name.
+std::string identity_of(const fs::path& file) {
+  std::error_code ec;
+  const fs::path canonical = fs::weakly_canonical(fs::absolute(file, ec), ec);
+  return ec ? file.lexically_normal().string() : canonical.string();
+}
+
 }  // namespace
 
 std::vector<ScenarioInput> load_inputs(const std::vector<std::string>& arguments,
                                        const Overrides& overrides) {
   std::vector<ScenarioInput> loaded;
   std::vector<std::string> errors;
+  // A file named twice (by itself and in its folder, or by two spellings) runs once, where it
+  // was first named: a second run would give the same result into a folder of its own.
+  std::set<std::string> seen;
   for (const std::string& argument : arguments) {
     try {
       if (argument.rfind(kEmbeddedPrefix, 0) == 0) {
-        loaded.push_back(load_embedded_one(argument, overrides));
+        if (seen.insert(argument).second) loaded.push_back(load_embedded_one(argument, overrides));
         continue;
       }
       for (const fs::path& file : scenario_files(argument)) {
+        if (!seen.insert(identity_of(file)).second) continue;
         try {
           loaded.push_back({file.string(), io::load_scenario_file(file, overrides), ""});
         } catch (const InputError& e) {

@@ -26,8 +26,9 @@ using Overrides = std::vector<io::SetOverride>;
 std::vector<std::filesystem::path> scenario_files(const std::string& argument);
 
 /// Loads every argument (a file; a folder, as scenario_files expands it; or
-/// `embedded:<file name>`, one embedded scenario). Every bad input is reported: throws
-/// InputErrors with one line per error when any failed.
+/// `embedded:<file name>`, one embedded scenario), each file once, in the order first named (a
+/// folder and its subfolder, or one file by two paths, do not run it twice). Every bad input is
+/// reported: throws InputErrors with one line per error when any failed.
 std::vector<ScenarioInput> load_inputs(const std::vector<std::string>& arguments,
                                        const Overrides& overrides = {});
 
