@@ -68,7 +68,7 @@ vochart_layer(image PUBLIC core PRIVATE isal libdeflate)
 vochart_layer(chart PUBLIC eigen sim PRIVATE core fmt)
 vochart_layer(render PUBLIC chart image PRIVATE core cairo)
 vochart_layer(scene3d PUBLIC eigen chart sim PRIVATE core)
-vochart_layer(render3d PUBLIC chart image scene3d sim PRIVATE core cairo osmesa)
+vochart_layer(render3d PUBLIC chart image scene3d sim PRIVATE core render cairo osmesa)
 vochart_layer(anim PUBLIC chart image sim PRIVATE core render)
 vochart_layer(report PUBLIC io sim PRIVATE avoidance core fmt json mustache nettle)
 vochart_layer(pipeline PUBLIC anim chart io render report scene3d sim

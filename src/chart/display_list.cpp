@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "vochart/core/angles.hpp"
 
@@ -23,6 +24,18 @@ bool RectMm::intersects(const RectMm& r) const {
 
 RectMm RectMm::inflated(double d_mm) const {
   return {x_mm - d_mm, y_mm - d_mm, width_mm + 2 * d_mm, height_mm + 2 * d_mm};
+}
+
+RectMm points_bounds(const std::vector<PointMm>& points, double pad_mm) {
+  if (points.empty()) return {};
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+  for (const PointMm& p : points) {
+    x0 = std::min(x0, p.x_mm);
+    y0 = std::min(y0, p.y_mm);
+    x1 = std::max(x1, p.x_mm);
+    y1 = std::max(y1, p.y_mm);
+  }
+  return RectMm{x0, y0, x1 - x0, y1 - y0}.inflated(pad_mm);
 }
 
 RectMm RectMm::united(const RectMm& r) const {

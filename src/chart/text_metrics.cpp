@@ -120,18 +120,6 @@ RectMm text_box(const Text& text, const TextMetrics& metrics) {
 
 namespace {
 
-RectMm points_bounds(const std::vector<PointMm>& points, double pad_mm) {
-  if (points.empty()) return {};
-  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
-  for (const PointMm& p : points) {
-    x0 = std::min(x0, p.x_mm);
-    y0 = std::min(y0, p.y_mm);
-    x1 = std::max(x1, p.x_mm);
-    y1 = std::max(y1, p.y_mm);
-  }
-  return RectMm{x0, y0, x1 - x0, y1 - y0}.inflated(pad_mm);
-}
-
 double half_width(const std::optional<StrokeStyle>& s) { return s ? s->width_mm / 2 : 0.0; }
 
 RectMm arc_bounds(const Arc& arc) {

@@ -6,6 +6,7 @@
 
 #include "vochart/chart/text_metrics.hpp"
 #include "vochart/core/angles.hpp"
+#include "vochart/render/cairo_text.hpp"
 
 namespace vochart::render::detail {
 
@@ -135,15 +136,8 @@ class StrokeRun {
     return a.token == b.token && a.width_mm == b.width_mm && a.opacity == b.opacity;
   }
   static chart::RectMm box_of(const chart::Path& p) {
-    double x0 = p.points.front().x_mm, x1 = x0, y0 = p.points.front().y_mm, y1 = y0;
-    for (const chart::PointMm& q : p.points) {
-      x0 = std::min(x0, q.x_mm);
-      x1 = std::max(x1, q.x_mm);
-      y0 = std::min(y0, q.y_mm);
-      y1 = std::max(y1, q.y_mm);
-    }
     // Half the line and a pixel of antialiasing at 100 DPI on either side.
-    return chart::RectMm{x0, y0, x1 - x0, y1 - y0}.inflated(p.stroke->width_mm / 2 + 0.25);
+    return chart::points_bounds(p.points, p.stroke->width_mm / 2 + 0.25);
   }
   bool meets_run(const chart::RectMm& box) const {
     return std::any_of(boxes_.begin(), boxes_.end(),
@@ -156,20 +150,6 @@ class StrokeRun {
 };
 
 }  // namespace
-
-void set_text_options(cairo_t* cr) {
-  cairo_font_options_t* options = cairo_font_options_create();
-  cairo_font_options_set_hint_metrics(options, CAIRO_HINT_METRICS_OFF);
-  cairo_font_options_set_hint_style(options, CAIRO_HINT_STYLE_NONE);
-  cairo_set_font_options(cr, options);
-  cairo_font_options_destroy(options);
-}
-
-void select_font(cairo_t* cr, bool bold, double size) {
-  cairo_select_font_face(cr, kFontFamily, CAIRO_FONT_SLANT_NORMAL,
-                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, size);
-}
 
 void paint_display_list(cairo_t* cr, const chart::DisplayList& list, const chart::Palette& palette,
                         double units_per_mm) {

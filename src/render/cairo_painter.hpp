@@ -8,12 +8,6 @@
 
 namespace vochart::render::detail {
 
-inline constexpr const char* kFontFamily = "DejaVu Sans";
-
-/// Unhinted metrics and outlines: layout is linear in size and the same at every resolution.
-void set_text_options(cairo_t* cr);
-/// The font at `size` em in the context's user units.
-void select_font(cairo_t* cr, bool bold, double size);
 /// Paints the page background and every item, in order, at `units_per_mm` user units per
 /// millimetre: 1 on a context scaled to millimetres (rasters, whose two axes may differ by a
 /// rounded pixel), points on an unscaled vector surface (an SVG then needs no transform on

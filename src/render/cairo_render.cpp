@@ -13,6 +13,7 @@
 #include "vochart/core/check.hpp"
 #include "vochart/core/errors.hpp"
 #include "vochart/image/large_buffer.hpp"
+#include "vochart/render/cairo_text.hpp"
 
 namespace vochart::render {
 
@@ -196,8 +197,8 @@ std::string render(const chart::DisplayList& list, ImageFormat format,
 double CairoTextMetrics::width_mm(std::string_view utf8, double size_mm, bool bold) const {
   Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1));
   Context cr(cairo_create(surface.get()));
-  detail::set_text_options(cr.get());
-  detail::select_font(cr.get(), bold, size_mm);
+  set_text_options(cr.get());
+  select_font(cr.get(), bold, size_mm);
   cairo_text_extents_t ext;
   const std::string text(utf8);
   cairo_text_extents(cr.get(), text.c_str(), &ext);

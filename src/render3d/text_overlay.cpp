@@ -9,6 +9,7 @@
 
 #include "vochart/chart/text_metrics.hpp"
 #include "vochart/core/check.hpp"
+#include "vochart/render/cairo_text.hpp"
 #include "vochart/scene3d/camera.hpp"
 #include "vochart/scene3d/palette.hpp"
 
@@ -16,9 +17,6 @@ namespace vochart::render3d {
 namespace {
 
 using scene3d::Rgba;
-
-// The charts' font (docs/chart-conventions.md); installed by scripts/setup.sh.
-constexpr const char* kFontFamily = "DejaVu Sans";
 
 struct CairoDeleter {
   void operator()(cairo_t* cr) const { cairo_destroy(cr); }
@@ -31,24 +29,8 @@ float font_size_px(float cap_height_px) {
   return cap_height_px / static_cast<float>(chart::kCapHeightEm);
 }
 
-// Unhinted, so that layout is linear in size and the same on every machine (as the charts).
-void set_text_options(cairo_t* cr) {
-  cairo_font_options_t* options = cairo_font_options_create();
-  cairo_font_options_set_hint_metrics(options, CAIRO_HINT_METRICS_OFF);
-  cairo_font_options_set_hint_style(options, CAIRO_HINT_STYLE_NONE);
-  cairo_set_font_options(cr, options);
-  cairo_font_options_destroy(options);
-}
-
-// The two faces, made once: selecting a face by name asks fontconfig every time, which cost
-// more than drawing the text.
 void select_font(cairo_t* cr, float cap_height_px, bool bold) {
-  static cairo_font_face_t* const regular =
-      cairo_toy_font_face_create(kFontFamily, CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  static cairo_font_face_t* const heavy =
-      cairo_toy_font_face_create(kFontFamily, CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
-  cairo_set_font_face(cr, bold ? heavy : regular);
-  cairo_set_font_size(cr, font_size_px(cap_height_px));
+  render::select_font(cr, bold, font_size_px(cap_height_px));
 }
 
 float advance_px(cairo_t* cr, const std::string& text) {
@@ -107,7 +89,7 @@ cairo_t* measuring_context() {
   static cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_A8, 1, 1);
   thread_local Context cr = [] {
     Context made(cairo_create(surface));
-    set_text_options(made.get());
+    render::set_text_options(made.get());
     return made;
   }();
   return cr.get();
@@ -195,7 +177,7 @@ OverlayRaster draw_overlay(const scene3d::Scene& scene) {
       reinterpret_cast<unsigned char*>(out.argb.data()), CAIRO_FORMAT_ARGB32, scene.width_px,
       scene.height_px, stride));
   const Context cr(cairo_create(surface.get()));
-  set_text_options(cr.get());
+  render::set_text_options(cr.get());
   TextLayers layers;
   for (const auto& label : scene.labels) {
     const LabelBox box = label_box(scene, label);

@@ -37,6 +37,9 @@ struct RectMm {
   bool operator==(const RectMm&) const = default;
 };
 
+/// The smallest rectangle holding `points`, grown by `pad_mm` on every side; empty for none.
+RectMm points_bounds(const std::vector<PointMm>& points, double pad_mm = 0.0);
+
 /// A line style: colour token, width and dash pattern (empty = solid), all in millimetres.
 struct StrokeStyle {
   std::string token;

@@ -1,0 +1,19 @@
+#pragma once
+// The one text setup of every Cairo drawing, the charts' and the 3D view's labels alike
+// (docs/chart-conventions.md): DejaVu Sans (installed by scripts/setup.sh), unhinted, so that
+// layout is linear in size and the same at every resolution and on every machine.
+
+// cairo.h's own declaration: this header leaves the rest of Cairo to the files that draw.
+typedef struct _cairo cairo_t;  // NOLINT(modernize-use-using): must match cairo.h's typedef
+
+namespace vochart::render {
+
+inline constexpr const char* kFontFamily = "DejaVu Sans";
+
+/// Unhinted metrics and outlines on `cr`.
+void set_text_options(cairo_t* cr);
+/// The regular or bold face at `size` em in the context's user units. The two faces are made
+/// once per process: selecting a face by name asks fontconfig every time.
+void select_font(cairo_t* cr, bool bold, double size);
+
+}  // namespace vochart::render
