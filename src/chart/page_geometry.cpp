@@ -160,4 +160,14 @@ std::vector<double> multiples_within(double lo, double hi, double step, int max_
   return out;
 }
 
+void add_plot_axes(DisplayList& out, const RectMm& area, const StrokeStyle& axis) {
+  out.add(Layer::Furniture, "plot:axes",
+          Path{{{area.x_mm, area.y_mm},
+                {area.x_mm, area.bottom_mm()},
+                {area.right_mm(), area.bottom_mm()}},
+               false,
+               axis,
+               std::nullopt});
+}
+
 }  // namespace vochart::chart::detail

@@ -23,5 +23,7 @@ double distance_mm(PointMm a, PointMm b);
 /// a huge offset cannot stall the loop; empty when more than `max_count` would be needed (such a
 /// grid is a solid hatch) or the numbers are not finite.
 std::vector<double> multiples_within(double lo, double hi, double step, int max_count);
+/// A plot's axes: the left and bottom edges of `area`, one open polyline ("plot:axes").
+void add_plot_axes(DisplayList& out, const RectMm& area, const StrokeStyle& axis);
 
 }  // namespace vochart::chart::detail

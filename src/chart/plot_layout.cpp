@@ -140,13 +140,7 @@ DisplayList draw_plot(const PlotSpec& spec, double width_mm, double height_mm, c
                        {x, area.bottom_mm() + st.time_mark_mm + st.gap_mm * 0.7}, Anchor::Top,
                        st.text));
   }
-  out.add(Layer::Furniture, "plot:axes",
-          Path{{{area.x_mm, area.y_mm},
-                {area.x_mm, area.bottom_mm()},
-                {area.right_mm(), area.bottom_mm()}},
-               false,
-               axis,
-               std::nullopt});
+  detail::add_plot_axes(out, area, axis);
   out.add(Layer::Text, "plot:x-label",
           token_text(st, spec.x_label, {area.right_mm(), height_mm - pad}, Anchor::BottomRight,
                      st.text));

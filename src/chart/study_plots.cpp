@@ -80,13 +80,7 @@ void draw_x_axis(DisplayList& out, const ChartStyle& st, const RectMm& area, con
             token_text(st, tick_label(v, x.step), {px, area.bottom_mm() + st.gap_mm * 1.2},
                        Anchor::Top, st.text));
   }
-  out.add(Layer::Furniture, "plot:axes",
-          Path{{{area.x_mm, area.y_mm},
-                {area.x_mm, area.bottom_mm()},
-                {area.right_mm(), area.bottom_mm()}},
-               false,
-               axis,
-               std::nullopt});
+  detail::add_plot_axes(out, area, axis);
   out.add(Layer::Text, "plot:x-label",
           token_text(st, label, {area.right_mm(), area.bottom_mm() + 2.8 * st.text_mm},
                      Anchor::BottomRight, st.text));
