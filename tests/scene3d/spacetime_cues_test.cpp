@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include "in_view.hpp"
 #include "spacetime_parts.hpp"
 #include "support/generated_encounters.hpp"
 #include "support/runs.hpp"
@@ -249,15 +250,7 @@ TEST_CASE("a camera looking straight down has a defined, level up vector and fra
     oblique.elevation_deg = 89.9f;
     CHECK((oblique.up() - up).norm() < 0.01f);
     REQUIRE(camera.view().allFinite());
-    for (int i = 0; i < 8; ++i) {
-      const auto corner = scene.bounds.corner(static_cast<Eigen::AlignedBox3f::CornerType>(i));
-      const ScreenPoint p = project(camera, scene.width_px, scene.height_px, corner);
-      CHECK(p.in_front);
-      CHECK(p.px.x() >= 0.0f);
-      CHECK(p.px.x() <= static_cast<float>(scene.width_px));
-      CHECK(p.px.y() >= 0.0f);
-      CHECK(p.px.y() <= static_cast<float>(scene.height_px));
-    }
+    test::check_scene_in_view(camera, scene);
   }
 }
 

@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 #include <string>
 
+#include "in_view.hpp"
 #include "support/runs.hpp"
 #include "vochart/chart/palette.hpp"
 #include "vochart/core/errors.hpp"
@@ -199,16 +200,7 @@ TEST_CASE("the scene spans the run's time and the ground holds every track", "[s
 
 TEST_CASE("the default camera frames the whole scene inside the image", "[scene3d][camera]") {
   const Scene scene = build_spacetime_scene(test::paper_run(2), {}, day());
-  for (int i = 0; i < 8; ++i) {
-    const auto corner = scene.bounds.corner(static_cast<Eigen::AlignedBox3f::CornerType>(i));
-    const ScreenPoint p = project(scene.camera, scene.width_px, scene.height_px, corner);
-    INFO("corner " << i << " at " << p.px.transpose());
-    CHECK(p.in_front);
-    CHECK(p.px.x() >= 0.0f);
-    CHECK(p.px.x() <= static_cast<float>(scene.width_px));
-    CHECK(p.px.y() >= 0.0f);
-    CHECK(p.px.y() <= static_cast<float>(scene.height_px));
-  }
+  test::check_scene_in_view(scene.camera, scene);
 }
 
 TEST_CASE("camera azimuth, elevation and time exaggeration follow the options",
