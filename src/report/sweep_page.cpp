@@ -7,11 +7,25 @@
 #include "figure_data.hpp"
 #include "mustache.hpp"
 #include "vochart/report/batch_outputs.hpp"
+#include "vochart/report/html_text.hpp"
 #include "vochart/report/page_safety.hpp"
 
 namespace vochart::report {
 
 namespace {
+
+// A parameter's path as a column header, escaped, with a break opportunity after each "." and
+// before each "[" (avoidance.<wbr>margin_deg, targets<wbr>[0].<wbr>speed_kn): a long path
+// wraps in its column instead of widening the table.
+std::string breakable_path(const std::string& path) {
+  std::string out;
+  for (const char c : path) {
+    if (c == '[') out += "<wbr>";
+    out += markup_escaped(std::string_view(&c, 1));
+    if (c == '.') out += "<wbr>";
+  }
+  return out;
+}
 
 std::string number(double x, int decimals) {
   return std::isfinite(x) ? fmt::format("{:.{}f}", x, decimals) : "–";
@@ -30,7 +44,7 @@ std::size_t scenario_count(const io::SweepSummary& s) {
   std::size_t n = 0;
   std::string last;
   for (const io::SweepCellSummary& c : s.cells) {
-    if (c.file != last) ++n;
+    if (n == 0 || c.file != last) ++n;  // the first cell counts, whatever its file is called
     last = c.file;
   }
   return n;
@@ -97,8 +111,9 @@ std::string render_sweep_page(const SweepPage& page, const Templates& templates)
   data.set("verdict", verdict_line(s, violated, numerical));
   data.set("verdict_class", bad ? "fail" : "pass");
   data.set("checked", s.checked);
-  data.set("parameters", list_of(spec.parameters,
-                                 [](const io::SweepParameter& p) { return Data("path", p.path); }));
+  data.set("parameters", list_of(spec.parameters, [](const io::SweepParameter& p) {
+             return Data("path_html", breakable_path(p.path));
+           }));
   data.set("cells", list_of(s.cells, cell_row));
   Data figures{Data::type::list};
   for (std::size_t i = 0; i < page.figures.size(); ++i)

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "support/cli_run.hpp"
@@ -198,5 +199,37 @@ TEST_CASE("the stand-alone replay page works offline with its frames beside it",
   CHECK(v.log.find(":CONSOLE") == std::string::npos);
   CHECK(v.dom.find("data-frame=\"3\"") != std::string::npos);
   CHECK(v.dom.find("src=\"frames/0003.png\"") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a sweep's wide table of cells scrolls in its own box, not the page",
+          "[browser][sweep]") {
+  const fs::path dir = fresh_dir("browser-sweep");
+  {
+    std::ofstream spec(dir / "wide.sweep.yaml");
+    spec << "title: wide\nscenarios: ['" << scenario_path("tian2015-scenario1.yaml")
+         << "']\nseeds: {from: 1, count: 1}\nvary:\n  safety_radius_m: [400, 500]\n"
+            "  avoidance.margin_deg: [0.5, 1.0]\n  avoidance.action_range_m: [2000, 3000]\n"
+            "  avoidance.policy: [nearest-current, colreg]\n";
+  }
+  REQUIRE(run_vochart("sweep wide.sweep.yaml -o out", dir).exit_code == 0);
+  const fs::path shot = dir / "sweep.png";
+  const std::string cmd = "timeout 120 chromium" + std::string(kChromiumFlags) +
+                          " --user-data-dir='" + (dir / "profile").string() +
+                          "' --window-size=1280,800 --screenshot='" + shot.string() + "' 'file://" +
+                          (dir / "out/index.html").string() + "' >/dev/null 2>&1";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  const DecodedPng image = decode_png(slurp(shot));
+  REQUIRE(image.width_px == 1280);
+  // Right of the page's column (1180 px and its padding, centred) nothing is drawn: a table
+  // wider than the column would show there.
+  std::size_t drawn = 0;
+  for (int y = 0; y < image.height_px; ++y) {
+    for (int x = 1240; x < image.width_px; ++x) {
+      const auto at = (static_cast<std::size_t>(y) * image.width_px + x) * image.channels;
+      drawn += image.pixels[at] + image.pixels[at + 1] + image.pixels[at + 2] < 3 * 255 ? 1 : 0;
+    }
+  }
+  CHECK(drawn == 0);
   fs::remove_all(dir);
 }
