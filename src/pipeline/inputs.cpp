@@ -58,8 +58,10 @@ void assign_folders(std::vector<ScenarioInput>& loaded) {
 // with "..", through a link), or the embedded name.
 std::string identity_of(const fs::path& file) {
   std::error_code ec;
-  const fs::path canonical = fs::weakly_canonical(fs::absolute(file, ec), ec);
-  return ec ? file.lexically_normal().string() : canonical.string();
+  const fs::path absolute = fs::absolute(file, ec);
+  if (ec) return file.lexically_normal().string();
+  const fs::path canonical = fs::weakly_canonical(absolute, ec);
+  return ec ? absolute.lexically_normal().string() : canonical.string();
 }
 
 }  // namespace
