@@ -4,6 +4,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "report/report_fixture.hpp"
 #include "support/paths.hpp"
 #include "support/temp_path.hpp"
 #include "vochart/io/scenario_loader.hpp"
@@ -14,6 +15,7 @@
 
 using namespace vochart;
 using Catch::Matchers::Contains;
+using vochart::test::count_of;
 
 namespace {
 
@@ -33,12 +35,6 @@ targets:
   - {name: TS1, x_m: 2800, y_m: 4000, course_deg: 270, speed_mps: 6}
 )",
                                          "clear.yaml"));
-}
-
-std::size_t count_of(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
 }
 
 }  // namespace

@@ -4,22 +4,14 @@
 #include <catch2/catch.hpp>
 #include <string>
 
+#include "report/report_fixture.hpp"
 #include "vochart/io/sweep_summary.hpp"
 #include "vochart/report/sweep_page.hpp"
 #include "vochart/report/templates.hpp"
 
 using namespace vochart;
 using Catch::Matchers::Contains;
-
-namespace {
-
-std::size_t count_of(const std::string& text, const std::string& part) {
-  std::size_t n = 0;
-  for (auto at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
-  return n;
-}
-
-}  // namespace
+using vochart::test::count_of;
 
 TEST_CASE("the sweep table breaks parameter paths at their dots and scrolls in its own box",
           "[report][sweep]") {
