@@ -54,6 +54,22 @@ PageVisit visit(const fs::path& page, const fs::path& work, const std::string& q
   return v;
 }
 
+// Saves a screenshot of `url` (a file:// address, a fragment allowed) in a window of `window`
+// ("WxH" px) to `shot`, with the browser profile in `profile`.
+void screenshot(const std::string& url, const std::string& window, const fs::path& profile,
+                const fs::path& shot) {
+  const std::string cmd = "timeout 120 chromium" + std::string(kChromiumFlags) +
+                          " --user-data-dir='" + profile.string() + "' --window-size=" + window +
+                          " --screenshot='" + shot.string() + "' '" + url + "' >/dev/null 2>&1";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+}
+
+// The mean of a pixel's three channels.
+int grey(const DecodedPng& image, int x, int y) {
+  const auto at = (static_cast<std::size_t>(y) * image.width_px + x) * image.channels;
+  return (image.pixels[at] + image.pixels[at + 1] + image.pixels[at + 2]) / 3;
+}
+
 }  // namespace
 
 TEST_CASE("a report opens offline in headless Chromium without errors or requests",
@@ -78,11 +94,7 @@ TEST_CASE("a report opens offline in headless Chromium without errors or request
   fs::create_directories(artifacts);
   const fs::path shot = artifacts / "report-tian2015-scenario2.png";
   fs::remove(shot);
-  const std::string cmd = "timeout 120 chromium" + std::string(kChromiumFlags) +
-                          " --user-data-dir='" + (dir / "profile2").string() +
-                          "' --window-size=1280,3000 --screenshot='" + shot.string() +
-                          "' 'file://" + (dir / "alone/report.html").string() + "' >/dev/null 2>&1";
-  REQUIRE(std::system(cmd.c_str()) == 0);
+  screenshot("file://" + (dir / "alone/report.html").string(), "1280,3000", dir / "profile2", shot);
   CHECK(fs::file_size(shot) > 50000);
   fs::remove_all(dir);
 }
@@ -96,21 +108,13 @@ TEST_CASE("a key frame opens full size over the page and closes back to it, with
   const fs::path page = dir / "out/tian2015-scenario1/index.html";
   // Screenshots of the page as opened, with the overlay's anchor as fragment (what a click on
   // key frame (c) does), and with the close link's fragment (what a click on the overlay does).
-  const auto screenshot = [&](const std::string& fragment) {
+  const auto shot_with = [&](const std::string& fragment) {
     const fs::path shot = dir / ("shot" + std::to_string(fragment.size()) + ".png");
-    const std::string cmd = "timeout 120 chromium" + std::string(kChromiumFlags) +
-                            " --user-data-dir='" + (dir / "profile").string() +
-                            "' --window-size=1000,800 --screenshot='" + shot.string() +
-                            "' 'file://" + page.string() + fragment + "' >/dev/null 2>&1";
-    REQUIRE(std::system(cmd.c_str()) == 0);
+    screenshot("file://" + page.string() + fragment, "1000,800", dir / "profile", shot);
     return decode_png(slurp(shot));
   };
-  const auto grey = [](const DecodedPng& image, int x, int y) {
-    const auto at = (static_cast<std::size_t>(y) * image.width_px + x) * image.channels;
-    return (image.pixels[at] + image.pixels[at + 1] + image.pixels[at + 2]) / 3;
-  };
-  const DecodedPng plain = screenshot(""), open = screenshot("#zoom-frame-c"),
-                   closed = screenshot("#frame-c");
+  const DecodedPng plain = shot_with(""), open = shot_with("#zoom-frame-c"),
+                   closed = shot_with("#frame-c");
   REQUIRE(open.width_px == 1000);
   // The page's white margin becomes the overlay's dark backdrop in every corner …
   for (const auto& [x, y] : {std::pair{4, 4}, {995, 4}, {4, 795}, {995, 795}}) {
@@ -214,21 +218,14 @@ TEST_CASE("a sweep's wide table of cells scrolls in its own box, not the page",
   }
   REQUIRE(run_vochart("sweep wide.sweep.yaml -o out", dir).exit_code == 0);
   const fs::path shot = dir / "sweep.png";
-  const std::string cmd = "timeout 120 chromium" + std::string(kChromiumFlags) +
-                          " --user-data-dir='" + (dir / "profile").string() +
-                          "' --window-size=1280,800 --screenshot='" + shot.string() + "' 'file://" +
-                          (dir / "out/index.html").string() + "' >/dev/null 2>&1";
-  REQUIRE(std::system(cmd.c_str()) == 0);
+  screenshot("file://" + (dir / "out/index.html").string(), "1280,800", dir / "profile", shot);
   const DecodedPng image = decode_png(slurp(shot));
   REQUIRE(image.width_px == 1280);
   // Right of the page's column (1180 px and its padding, centred) nothing is drawn: a table
   // wider than the column would show there.
   std::size_t drawn = 0;
   for (int y = 0; y < image.height_px; ++y) {
-    for (int x = 1240; x < image.width_px; ++x) {
-      const auto at = (static_cast<std::size_t>(y) * image.width_px + x) * image.channels;
-      drawn += image.pixels[at] + image.pixels[at + 1] + image.pixels[at + 2] < 3 * 255 ? 1 : 0;
-    }
+    for (int x = 1240; x < image.width_px; ++x) drawn += grey(image, x, y) < 255 ? 1 : 0;
   }
   CHECK(drawn == 0);
   fs::remove_all(dir);

@@ -15,13 +15,15 @@ namespace vochart::test {
 /// temp/vochart-test-<pid>: made on first use, removed with everything in it at exit.
 inline const std::filesystem::path& process_temp_folder() {
   struct Folder {
+    pid_t owner = ::getpid();
     std::filesystem::path path =
-        std::filesystem::temp_directory_path() / ("vochart-test-" + std::to_string(::getpid()));
+        std::filesystem::temp_directory_path() / ("vochart-test-" + std::to_string(owner));
     Folder() { std::filesystem::create_directories(path); }
     Folder(const Folder&) = delete;
     Folder& operator=(const Folder&) = delete;
     ~Folder() {
-      if (std::getenv("VOCHART_KEEP_TEST_FILES") != nullptr) return;
+      // A forked child that exits normally must not take its parent's folder with it.
+      if (::getpid() != owner || std::getenv("VOCHART_KEEP_TEST_FILES") != nullptr) return;
       std::error_code ec;  // a folder left behind must not fail the run at exit
       std::filesystem::remove_all(path, ec);
     }
