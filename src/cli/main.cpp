@@ -64,6 +64,10 @@ int main(int argc, char** argv) {
   // unmapped, heaps trimmed), and the next scenario faults every page in afresh: keep it.
   mallopt(M_MMAP_THRESHOLD, 256 << 20);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  // A worker thread's heap takes huge-page advice only when glibc maps it, not when it grows it
+  // 128 KB at a time: the 3D view's 40 MB inside Mesa and a run's small allocations cost a 4 KB
+  // fault each. Heaps mapped 64 MB at a time (glibc's largest) take the advice whole.
+  mallopt(M_TOP_PAD, 64 << 20);
 #endif
   return vochart::cli::run(argc, argv);
 }
