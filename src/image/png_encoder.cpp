@@ -1,8 +1,10 @@
-// Rows gathered into one buffer with their filter bytes, then one zlib stream: a frame is a few
-// megabytes, so a single call to the compressor beats streaming, and the buffers are reused per
-// thread (fresh pages for 5.8 MB cost more than the compression).
+// The fast setting converts and compresses the rows in parts of about 256 KB, which stay in the
+// cache: gathered whole, a 2067 × 2886 composite's rows were 18 MB of fresh memory per thread,
+// more than its compression costs. The small setting filters and compares whole images, so it
+// gathers the rows; its buffers, like the stream's, are reused per thread.
 #include "vochart/image/png_encoder.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdlib>
 #include <span>
@@ -19,7 +21,7 @@ namespace {
 constexpr int kMaxLevel = 9;  // 12 is 8 % smaller still on a key frame but 15 times slower
 
 struct Scratch {
-  LargeBuffer rows;      // filter byte 0 and the RGB row, per row
+  LargeBuffer rows;      // filter byte 0 and the RGB row, per row (the small setting)
   LargeBuffer filtered;  // adaptively filtered rows (Max only)
   LargeBuffer zlib;
   LargeBuffer alternative;
@@ -28,6 +30,14 @@ struct Scratch {
 Scratch& scratch() {
   thread_local Scratch s;
   return s;
+}
+
+constexpr std::size_t kPartBytes = std::size_t{256} << 10;
+
+// Row y as PNG stores it unfiltered: the filter byte 0, then R, G, B per pixel.
+void unfiltered_row(const ImageView& image, int y, std::uint8_t* out) {
+  out[0] = 0;
+  image.rgb_row(y, out + 1);
 }
 
 std::uint8_t paeth(int a, int b, int c) {
@@ -74,15 +84,28 @@ std::span<const std::uint8_t> compress(const ImageView& image, PngCompression co
   Scratch& s = scratch();
   const std::size_t row_bytes = static_cast<std::size_t>(image.width_px) * 3;
   const std::size_t line = row_bytes + 1;
-  const std::span<std::uint8_t> rows =
-      s.rows.resize(line * static_cast<std::size_t>(image.height_px));
-  for (int y = 0; y < image.height_px; ++y) {
-    std::uint8_t* out = rows.data() + static_cast<std::size_t>(y) * line;
-    out[0] = 0;  // filter type None
-    image.rgb_row(y, out + 1);
-  }
+  const std::size_t total = line * static_cast<std::size_t>(image.height_px);
   if (compression == PngCompression::Fast) {
-    const std::size_t size = detail::zlib_fast(rows, s.zlib);  // grows s.zlib: data() after
+    const int rows_per_part = static_cast<int>(std::max<std::size_t>(1, kPartBytes / line));
+    int y = 0;
+    const auto next_rows = [&](std::span<std::uint8_t> part) {
+      const int end = std::min(image.height_px, y + rows_per_part);
+      std::size_t n = 0;
+      for (; y < end; ++y, n += line) unfiltered_row(image, y, part.data() + n);
+      return n;
+    };
+    // Grows s.zlib: data() after.
+    if (const auto size =
+            detail::zlib_fast_parts(total, line * static_cast<std::size_t>(rows_per_part),
+                                    next_rows, detail::zlib_fast_room(total), s.zlib))
+      return {s.zlib.data(), *size};
+  }
+  const std::span<std::uint8_t> rows = s.rows.resize(total);
+  for (int y = 0; y < image.height_px; ++y)
+    unfiltered_row(image, y, rows.data() + static_cast<std::size_t>(y) * line);
+  if (compression == PngCompression::Fast) {
+    // Rows that outgrew the room in parts: one stateless call falls back to stored blocks.
+    const std::size_t size = detail::zlib_fast(rows, s.zlib);
     return {s.zlib.data(), size};
   }
   // Flat charts compress best unfiltered, gradients filtered: keep the smaller.

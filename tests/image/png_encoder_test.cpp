@@ -122,6 +122,9 @@ TEST_CASE("the fast encoding gives the pinned bytes: the same on every x86-64 CP
   const image::Raster gradient = test::generated_raster(320, 240, Texture::Gradient, 2025);
   CHECK(image::crc32(image::encode_png(flat)) == 0x5266B0EAu);
   CHECK(image::crc32(image::encode_png(gradient)) == 0x74ECAE86u);
+  // Rows of 1.4 MB, compressed in parts of 256 KB.
+  const image::Raster large = test::generated_raster(1000, 480, Texture::Flat, 2026);
+  CHECK(image::crc32(image::encode_png(large)) == 0x93D403DEu);
 }
 
 TEST_CASE("an empty image is refused", "[image][png]") {
