@@ -11,6 +11,7 @@ packages=(
   libcli11-dev           # command line
   nlohmann-json3-dev     # events.json / summary.json
   libcairo2-dev          # PNG/SVG/PDF charts
+  libfontconfig-dev      # the charts' font faces, one pair per drawing thread
   libisal-dev            # ISA-L igzip: the default (fast) PNG deflate and the chunk CRCs
   libdeflate-dev         # the smallest PNGs (--png-compression max, the HTML player's frames)
   nettle-dev             # SHA-256 of the report pages' inline scripts (their CSP hashes)

@@ -43,7 +43,7 @@ vochart_test_suite(generate LIBS vochart_io)
 vochart_test_suite(io LIBS vochart_io)
 vochart_test_suite(image LIBS vochart_image ZLIB::ZLIB)
 vochart_test_suite(chart LIBS vochart_chart vochart_io nlohmann_json::nlohmann_json)
-vochart_test_suite(render LIBS vochart_render vochart_io ZLIB::ZLIB)
+vochart_test_suite(render LIBS vochart_render vochart_io ZLIB::ZLIB PkgConfig::CAIRO)
 vochart_test_suite(scene3d LIBS vochart_scene3d vochart_io)
 # GL tests compile only when VOCHART_HAS_OSMESA (see the #if in each file); the rest always run.
 vochart_test_suite(render3d LIBS vochart_render3d vochart_io ZLIB::ZLIB)

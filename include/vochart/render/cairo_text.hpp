@@ -13,7 +13,9 @@ inline constexpr const char* kFontFamily = "DejaVu Sans";
 /// Unhinted metrics and outlines on `cr`.
 void set_text_options(cairo_t* cr);
 /// The regular or bold face at `size` em in the context's user units. The two faces are made
-/// once per process: selecting a face by name asks fontconfig every time.
+/// once per thread (selecting a face by name asks fontconfig every time), and no thread draws
+/// with another's: Cairo 1.16 aborts now and then when threads draw with one scaled font (an
+/// assertion in cairo_scaled_font_destroy), and Cairo keys scaled fonts by their face.
 void select_font(cairo_t* cr, bool bold, double size);
 
 }  // namespace vochart::render
