@@ -94,8 +94,12 @@ namespace {
 // One pixel buffer per thread, grown to the largest image painted so far and reused for every
 // size: every pixel is repainted (the page background is opaque), and fresh memory for a 7.7 MB
 // image costs more in page faults than the drawing (image/large_buffer.hpp). The view is valid
-// until the thread paints again.
+// until the thread paints again. It starts with room for a double-column composite at 300 dpi
+// (2067 × 2886 px is 23 MB): only the pages painted are ever touched, and a canvas that grew
+// from a key frame's 7.7 MB left those pages behind (the default job peaked 24 MB higher).
 class ThreadCanvas {
+  static constexpr std::size_t kFirstRoom = std::size_t{32} << 20;
+
  public:
   cairo_surface_t* surface(int width, int height) {
     if (surface_ && cairo_image_surface_get_width(surface_.get()) == width &&
@@ -106,6 +110,7 @@ class ThreadCanvas {
     check_status(stride > 0 ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_INVALID_STRIDE,
                  "cannot create a raster surface");
     const std::size_t bytes = static_cast<std::size_t>(stride) * static_cast<std::size_t>(height);
+    if (pixels_.capacity() == 0) pixels_.resize(std::max(bytes, kFirstRoom));
     surface_.reset(cairo_image_surface_create_for_data(pixels_.resize(bytes).data(),
                                                        CAIRO_FORMAT_RGB24, width, height, stride));
     check_status(cairo_surface_status(surface_.get()), "cannot create a raster surface");
