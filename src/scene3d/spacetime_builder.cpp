@@ -209,6 +209,7 @@ Scene build_spacetime_scene(const SimResult& result, const SpacetimeOptions& opt
   add_depth_cues(scene, result, scale, colours);
   add_targets(scene, result, scale, tube_radius, colours);
   add_own_track(scene, result, scale, tube_radius, colours);
+  add_track_names(scene, result, scale, colours);
   add_key_frames(scene, result, scale, ground, tube_radius, colours);
   if (options.show_legend) add_legend(scene, result, colours);
   extend_bounds(scene);

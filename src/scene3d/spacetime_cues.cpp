@@ -6,9 +6,9 @@
 #include <cmath>
 #include <string>
 
+#include "label_stack.hpp"
 #include "mesh_building.hpp"
 #include "spacetime_parts.hpp"
-#include "vochart/chart/text_metrics.hpp"
 #include "vochart/scene3d/palette.hpp"
 
 namespace vochart::scene3d {
@@ -63,39 +63,6 @@ void add_shadow(Scene& scene, Path3 points, const Rgba& colour, std::optional<st
   scene.lines.push_back(std::move(shadow));
 }
 
-/// Stacks CPA labels that would cover one another, each moved up by a line until it is clear
-/// of those placed before (targets passing at one time meet at one spot of the image).
-class LabelStack {
- public:
-  explicit LabelStack(const Scene& scene) : scene_(scene) {}
-
-  void place(Label& label) {
-    const Eigen::Vector2f at =
-        project(scene_.camera, scene_.width_px, scene_.height_px, label.anchor).px;
-    const float width = static_cast<float>(
-        chart::default_text_metrics().width_mm(label.text, label.cap_height_px / kCapEm, false));
-    const float pitch = 0.5f * label.cap_height_px;  // moved in small steps to just clear
-    // Capitals, descenders and the halo around them, so stacked lines keep a gap.
-    const float pad = 0.25f * label.cap_height_px;
-    const auto box_at = [&](const Eigen::Vector2f& p) {
-      return Eigen::AlignedBox2f(
-          p - Eigen::Vector2f(0.5f * width + pad, label.cap_height_px + pad),
-          p + Eigen::Vector2f(0.5f * width + pad, 0.3f * label.cap_height_px));
-    };
-    const auto meets = [&](const Eigen::AlignedBox2f& box) {
-      return std::any_of(placed_.begin(), placed_.end(),
-                         [&](const Eigen::AlignedBox2f& b) { return b.intersects(box); });
-    };
-    while (meets(box_at(at + label.offset_px))) label.offset_px.y() -= pitch;
-    placed_.push_back(box_at(at + label.offset_px));
-  }
-
- private:
-  static constexpr float kCapEm = static_cast<float>(chart::kCapHeightEm);
-  const Scene& scene_;
-  std::vector<Eigen::AlignedBox2f> placed_;
-};
-
 }  // namespace
 
 Eigen::Vector3f own_point_at(const SimResult& r, const SpacetimeScale& scale, double t_s) {
@@ -129,7 +96,7 @@ void add_depth_cues(Scene& scene, const SimResult& r, const SpacetimeScale& scal
                return scale.point(r.instants[k].own.x_m, r.instants[k].own.y_m, 0.0);
              }),
              muted(colours.own, colours.sea), std::nullopt, ui);
-  LabelStack stack(scene);
+  LabelStack stack(scene);  // targets passing at one time meet at one spot of the image
   const std::size_t targets =
       std::min(r.scenario.targets.size(), r.instants.front().targets.size());
   for (std::size_t j = 0; j < targets; ++j) {

@@ -65,10 +65,13 @@ Eigen::Vector3f target_point_at(const SimResult& result, const SpacetimeScale& s
 void add_own_track(Scene& scene, const SimResult& result, const SpacetimeScale& scale,
                    float tube_radius, const SpacetimeColours& colours);
 
-/// Per target: its track tube, its swept safety cylinder with rings and silhouette lines, and
-/// its name at the top.
+/// Per target: its track tube and its swept safety cylinder with rings and silhouette lines.
 void add_targets(Scene& scene, const SimResult& result, const SpacetimeScale& scale,
                  float tube_radius, const SpacetimeColours& colours);
+
+/// Every ship's name above the end of its track, stacked where names would meet on the screen.
+void add_track_names(Scene& scene, const SimResult& result, const SpacetimeScale& scale,
+                     const SpacetimeColours& colours);
 
 /// A translucent slice per distinct key-frame time, with the safety circles and the own position
 /// on it. Frames closer in time than kKeyFrameMergeFraction of the run share one slice and one

@@ -4,6 +4,7 @@
 #include <limits>
 #include <numbers>
 
+#include "label_stack.hpp"
 #include "mesh_building.hpp"
 #include "spacetime_parts.hpp"
 #include "vochart/core/units.hpp"
@@ -137,9 +138,6 @@ void add_own_track(Scene& scene, const SimResult& r, const SpacetimeScale& scale
     if (k % stride == 0 || k + 1 == n) run.push_back(point(k));
   }
   close_run(inside, run);
-  scene.labels.push_back(
-      name_label(point(n - 1), r.scenario.own_ship.name.empty() ? "OS" : r.scenario.own_ship.name,
-                 pixel_scale(scene), colours));
 }
 
 void add_targets(Scene& scene, const SimResult& r, const SpacetimeScale& scale, float tube_radius,
@@ -185,8 +183,28 @@ void add_targets(Scene& scene, const SimResult& r, const SpacetimeScale& scale, 
         generator.push_back(c + radius * Eigen::Vector3f(std::cos(a), std::sin(a), 0.0f));
       outline(std::move(generator), 1.2f);
     }
-    scene.labels.push_back(name_label(centres.back(), target_name(spec, j), ui, colours));
   }
+}
+
+void add_track_names(Scene& scene, const SimResult& r, const SpacetimeScale& scale,
+                     const SpacetimeColours& colours) {
+  const float ui = pixel_scale(scene);
+  const std::size_t last = r.instants.size() - 1;
+  const auto& own = r.instants[last].own;
+  Label own_name =
+      name_label(scale.point(own.x_m, own.y_m, r.instants[last].t_s),
+                 r.scenario.own_ship.name.empty() ? "OS" : r.scenario.own_ship.name, ui, colours);
+  std::vector<Label> names;
+  for (std::size_t j = 0; j < r.scenario.targets.size() && j < r.instants[last].targets.size(); ++j)
+    names.push_back(name_label(target_point(r, scale, last, j),
+                               target_name(r.scenario.targets[j], j), ui, colours));
+  // Tracks that end near one another on the screen would print their names over each other:
+  // stacked, the own ship's first, so it stays at its track.
+  LabelStack stack(scene);
+  stack.place(own_name);
+  for (Label& name : names) stack.place(name);
+  for (Label& name : names) scene.labels.push_back(std::move(name));
+  scene.labels.push_back(std::move(own_name));
 }
 
 }  // namespace vochart::scene3d

@@ -15,6 +15,7 @@
 #include "vochart/core/errors.hpp"
 #include "vochart/core/time_text.hpp"
 #include "vochart/core/units.hpp"
+#include "vochart/io/scenario_loader.hpp"
 #include "vochart/scene3d/spacetime_builder.hpp"
 
 using namespace vochart;
@@ -273,6 +274,52 @@ TEST_CASE("an elevation of 0 or less or above 90 is refused, the message names v
   CHECK_THROWS_AS(validate(options), InputError);
 }
 
+namespace {
+
+// The screen box of a centred label, as the overprint checks see it (capitals above the baseline).
+Eigen::AlignedBox2f screen_box(const Scene& scene, const Label& label) {
+  const ScreenPoint p = project(scene.camera, scene.width_px, scene.height_px, label.anchor);
+  const Eigen::Vector2f at = p.px + label.offset_px;
+  const auto half =
+      static_cast<float>(0.5 * chart::default_text_metrics().width_mm(
+                                   label.text, label.cap_height_px / chart::kCapHeightEm, false));
+  return {at - Eigen::Vector2f(half, label.cap_height_px), at + Eigen::Vector2f(half, 0.0f)};
+}
+
+}  // namespace
+
+TEST_CASE("ships' names at the ends of their tracks never overprint one another",
+          "[scene3d][cues][generated]") {
+  // Two targets on one track end at one spot: their names met there exactly.
+  Scenario twins = io::load_scenario_file(test::scenario_file("tian2015-scenario1.yaml"));
+  twins.name = "twins";
+  twins.targets.push_back(twins.targets.front());
+  twins.targets.back().name = "TWIN";
+  const SimResult twin_run = simulate(twins);
+  std::vector<const SimResult*> runs{&test::paper_run(1), &test::paper_run(2), &twin_run};
+  for (const SimResult& r : generated_runs()) runs.push_back(&r);
+  for (const SimResult* r : runs) {
+    std::vector<std::string> names{r->scenario.own_ship.name.empty() ? "OS"
+                                                                     : r->scenario.own_ship.name};
+    for (std::size_t j = 0; j < r->scenario.targets.size(); ++j)
+      names.push_back(target_name(r->scenario.targets[j], j));
+    for (double elevation : {10.0, 30.0, 60.0, 90.0}) {
+      INFO(r->scenario.name << " at elevation " << elevation);
+      SpacetimeOptions options;
+      options.elevation_deg = elevation;
+      const Scene scene = build_spacetime_scene(*r, options, day());
+      std::vector<Eigen::AlignedBox2f> boxes;
+      for (const auto& label : scene.labels) {
+        if (std::find(names.begin(), names.end(), label.text) == names.end()) continue;
+        const Eigen::AlignedBox2f box = screen_box(scene, label);
+        for (const auto& other : boxes) CHECK_FALSE(other.intersects(box));
+        boxes.push_back(box);
+      }
+      CHECK(boxes.size() == names.size());
+    }
+  }
+}
+
 TEST_CASE("CPA labels of targets passing at one spot are stacked, not overprinted",
           "[scene3d][cues][generated]") {
   std::vector<const SimResult*> runs{&test::paper_run(2)};
@@ -283,13 +330,7 @@ TEST_CASE("CPA labels of targets passing at one spot are stacked, not overprinte
     std::vector<Eigen::AlignedBox2f> boxes;
     for (const auto& label : scene.labels) {
       if (label.text.find(" CPA ") == std::string::npos) continue;
-      const ScreenPoint p = project(scene.camera, scene.width_px, scene.height_px, label.anchor);
-      const Eigen::Vector2f at = p.px + label.offset_px;
-      const auto half = static_cast<float>(
-          0.5 * chart::default_text_metrics().width_mm(
-                    label.text, label.cap_height_px / chart::kCapHeightEm, false));
-      const Eigen::AlignedBox2f box(at - Eigen::Vector2f(half, label.cap_height_px),
-                                    at + Eigen::Vector2f(half, 0.0f));
+      const Eigen::AlignedBox2f box = screen_box(scene, label);
       for (const auto& other : boxes) CHECK_FALSE(other.intersects(box));
       boxes.push_back(box);
     }
