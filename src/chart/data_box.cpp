@@ -64,6 +64,21 @@ struct Row {
   std::string note_role;
 };
 
+// `text` cut to `room_mm` at most, at a character, ending with "…": the box keeps its columns
+// for the numbers whatever the scenario calls its ships.
+std::string fitted(const TextMetrics& metrics, const std::string& text, double size_mm, bool bold,
+                   double room_mm) {
+  if (metrics.width_mm(text, size_mm, bold) <= room_mm) return text;
+  std::string cut = text;
+  while (!cut.empty()) {
+    // Drop the last UTF-8 character: its continuation bytes, then its lead byte.
+    while (!cut.empty() && (static_cast<unsigned char>(cut.back()) & 0xC0) == 0x80) cut.pop_back();
+    if (!cut.empty()) cut.pop_back();
+    if (metrics.width_mm(cut + "…", size_mm, bold) <= room_mm) break;
+  }
+  return cut + "…";
+}
+
 }  // namespace
 
 void draw_data_box(const FrameContext& c, const RectMm& box) {
@@ -108,23 +123,32 @@ void draw_data_box(const FrameContext& c, const RectMm& box) {
   };
   const double x0 = box.x_mm + pad;
   // Columns: name, then two label–value pairs with values right-aligned and a clear gap between.
-  // The name column as wide as the longest name (own ship's and targets', bold), at least 9 mm.
-  double name_w = 9.0 * s;
-  name_w = std::max(name_w, c.metrics.width_mm(c.result.scenario.own_ship.name, st.text_mm, true));
-  for (const TargetSpec& t : c.result.scenario.targets)
-    name_w = std::max(name_w, c.metrics.width_mm(t.name, st.text_mm, true));
-  name_w += 1.5 * s;
-  const double pair_gap = 2.0 * s;
-  const double label_gap = 1.0 * s;  // at least, between a label and its value
   // Each pair column as wide as its widest label and value need; what is left over is shared
   // equally, so that a long TCPA ("12 min 34 s") takes room from the shorter courses.
-  // A first value without a label ("t   1 h 00 min 00 s") may reach into the name column.
+  const double pair_gap = 2.0 * s;
+  const double label_gap = 1.0 * s;  // at least, between a label and its value
   double need_a = 0.0, need_b = 0.0;
   for (const Row& r : rows) {
-    need_a =
-        std::max(need_a, r.la.empty() ? width(r.name, r.bold) + label_gap + width(r.va) - name_w
-                                      : width(r.la) + label_gap + width(r.va));
+    if (!r.la.empty()) need_a = std::max(need_a, width(r.la) + label_gap + width(r.va));
     need_b = std::max(need_b, width(r.lb) + label_gap + width(r.vb));
+  }
+  // The name column as wide as the longest name (own ship's and targets', bold), at least 9 mm
+  // and at most what the pairs leave: longer names are cut to it.
+  const double name_gap = 1.5 * s;
+  const double name_room =
+      std::max(9.0 * s, box.width_mm - 2 * pad - pair_gap - need_a - need_b - name_gap);
+  double name_w = 9.0 * s;
+  name_w = std::max(name_w, std::min(name_room, width(c.result.scenario.own_ship.name, true)));
+  for (const TargetSpec& t : c.result.scenario.targets)
+    name_w = std::max(name_w, std::min(name_room, width(t.name, true)));
+  for (Row& r : rows) {
+    if (r.bold) r.name = fitted(c.metrics, r.name, st.text_mm, true, name_w);
+  }
+  name_w += name_gap;
+  // A first value without a label ("t   1 h 00 min 00 s") may reach into the name column.
+  for (const Row& r : rows) {
+    if (r.la.empty())
+      need_a = std::max(need_a, width(r.name, r.bold) + label_gap + width(r.va) - name_w);
   }
   const double room = box.width_mm - 2 * pad - name_w - pair_gap;
   const double spare = std::max(0.0, room - need_a - need_b);
@@ -151,7 +175,9 @@ void draw_data_box(const FrameContext& c, const RectMm& box) {
                 make_text(st, r.vb, {x_b_end, y}, Anchor::BottomRight));
     y += line;
     if (!r.note.empty()) {
-      Text t = make_text(st, r.note, {x_a, y}, Anchor::BottomLeft);
+      // Under the first pair, or further left where a long name's column would push it out.
+      const double note_x = std::max(x0, std::min(x_a, x_b_end - width(r.note)));
+      Text t = make_text(st, r.note, {note_x, y}, Anchor::BottomLeft);
       t.token = st.text_secondary;
       c.out.add(Layer::Text, r.note_role, t);
       y += line;

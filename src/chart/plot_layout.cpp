@@ -171,19 +171,6 @@ DisplayList draw_plot(const PlotSpec& spec, double width_mm, double height_mm, c
   if (axis_y.clipped_low) clip_note(true, spec.y_min_limit);
   if (axis_y.clipped_high) clip_note(false, spec.y_max_limit);
 
-  for (const auto& [t, label] : spec.keyframes) {
-    const double x = px(t);
-    out.add(Layer::Hazards, "plot:keyframe",
-            Path{{{x, area.y_mm}, {x, area.bottom_mm()}},
-                 false,
-                 stroke(st.text_secondary, st.thin_mm, st.dash_mm),
-                 std::nullopt});
-    Text k = token_text(st, fmt::format("({})", label),
-                        {x + st.gap_mm * 0.5, area.y_mm + st.gap_mm * 0.5}, Anchor::TopLeft,
-                        st.text_secondary);
-    k.backing = FillStyle{st.paper, 0.8};
-    out.add(Layer::Text, std::string("plot:keyframe-label:") + label, k);
-  }
   for (const PlotLevel& l : spec.levels) {
     const double y = py(l.value);
     out.add(Layer::Hazards, "plot:level",
@@ -195,6 +182,59 @@ DisplayList draw_plot(const PlotSpec& spec, double width_mm, double height_mm, c
                         Anchor::BottomRight, l.token);
     t.backing = FillStyle{st.paper, 0.8};
     out.add(Layer::Text, "plot:level-label", t);
+  }
+  // Key-frame labels at the top, each beside its line: right of it, or left where the right
+  // would leave the plot. One that would meet an earlier label or a note there (frames close
+  // in time on a long axis) goes down a row, so that no two overprint.
+  std::vector<RectMm> taken;
+  for (const Item& item : out.items) {
+    if (const auto* t = std::get_if<Text>(&item.shape); t && area.intersects(text_box(*t, metrics)))
+      taken.push_back(text_box(*t, metrics).inflated(0.3 * st.gap_mm));
+  }
+  for (const auto& [t, label] : spec.keyframes) {
+    const double x = px(t);
+    out.add(Layer::Hazards, "plot:keyframe",
+            Path{{{x, area.y_mm}, {x, area.bottom_mm()}},
+                 false,
+                 stroke(st.text_secondary, st.thin_mm, st.dash_mm),
+                 std::nullopt});
+    Text k = token_text(st, fmt::format("({})", label), {}, Anchor::TopLeft, st.text_secondary);
+    k.backing = FillStyle{st.paper, 0.8};
+    k.anchor = {x + st.gap_mm * 0.5, area.y_mm + st.gap_mm * 0.5};
+    // Rows a box and a gap apart: clear of the neighbours' clearance of 0.3 gap each.
+    const double pitch = text_box(k, metrics).height_mm + 0.7 * st.gap_mm;
+    // Right of the line, or left where the right would leave the plot; `flip` takes the
+    // other side.
+    const auto placed = [&](int row, bool flip) {
+      Text at = k;
+      at.anchor.y_mm += row * pitch;
+      if ((text_box(at, metrics).right_mm() > area.right_mm()) != flip) {
+        at.anchor.x_mm = x - st.gap_mm * 0.5;
+        at.align = Anchor::TopRight;
+      }
+      return at;
+    };
+    const auto fits = [&](const Text& at) {
+      const RectMm box = text_box(at, metrics);
+      return box.x_mm >= area.x_mm && box.right_mm() <= area.right_mm() &&
+             box.bottom_mm() <= area.bottom_mm() &&
+             std::none_of(taken.begin(), taken.end(),
+                          [&](const RectMm& r) { return r.intersects(box); });
+    };
+    // Down the rows on the preferred side first, then on the other.
+    Text chosen = placed(0, false);
+    const int rows = std::max(1, static_cast<int>(area.height_mm / pitch));
+    bool found = false;
+    for (const bool flip : {false, true}) {
+      for (int row = 0; row < rows && !found; ++row) {
+        if (const Text at = placed(row, flip); fits(at)) {
+          chosen = at;
+          found = true;
+        }
+      }
+    }
+    taken.push_back(text_box(chosen, metrics).inflated(0.3 * st.gap_mm));
+    out.add(Layer::Text, std::string("plot:keyframe-label:") + label, chosen);
   }
   // Series, clipped to the plot area and thinned to the output resolution.
   double legend_x = width_mm - pad;

@@ -17,17 +17,19 @@ namespace {
 constexpr std::array<PlotKind, 5> kKinds{PlotKind::Course, PlotKind::Rudder, PlotKind::Range,
                                          PlotKind::Dcpa, PlotKind::Tcpa};
 
-// Targets differ by hue and by dash, so that a greyscale print keeps them apart.
+// Targets differ by hue and by dash, so that a greyscale print keeps them apart. Past four
+// targets the hues come round again with another dash each, so that up to sixteen targets
+// never share a look.
 struct SeriesLook {
   const char* token;
   std::vector<double> dash_mm;
 };
+constexpr std::size_t kLooks = 4;
 SeriesLook target_look(std::size_t i) {
-  static const std::array<SeriesLook, 4> looks{{{"ARPAT", {}},
-                                                {"RESBL", {3.6, 1.8}},
-                                                {"UINFM", {0.6, 1.2}},
-                                                {"CHBRN", {6.0, 1.5, 0.6, 1.5}}}};
-  return looks[i % looks.size()];
+  static const std::array<const char*, kLooks> tokens{"ARPAT", "RESBL", "UINFM", "CHBRN"};
+  static const std::array<std::vector<double>, kLooks> dashes{
+      {{}, {3.6, 1.8}, {0.6, 1.2}, {6.0, 1.5, 0.6, 1.5}}};
+  return {tokens[i % kLooks], dashes[(i + i / kLooks) % kLooks]};
 }
 
 std::size_t stride_of(const SimResult& r) {
@@ -95,9 +97,13 @@ PlotSpec range_like_spec(const SimResult& r, PlotKind kind) {
         }));
     const TargetOutcome& o = r.outcomes[i];
     if (kind == PlotKind::Range && o.cpa_time_s && o.cpa_distance_m) {
-      spec.markers.push_back({*o.cpa_time_s, m_to_nm(*o.cpa_distance_m),
-                              fmt::format("CPA {:.2f} NM", m_to_nm(*o.cpa_distance_m)),
-                              look.token});
+      // A hue that more than one target wears does not say whose CPA it is: the name does.
+      const bool shared_hue = r.scenario.targets.size() > kLooks;
+      spec.markers.push_back(
+          {*o.cpa_time_s, m_to_nm(*o.cpa_distance_m),
+           fmt::format("{}CPA {:.2f} NM", shared_hue ? r.scenario.targets[i].name + " " : "",
+                       m_to_nm(*o.cpa_distance_m)),
+           look.token});
     }
   }
   // The R line (one per distinct radius).

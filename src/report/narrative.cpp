@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "vochart/core/angles.hpp"
 
@@ -21,6 +23,17 @@ std::string names(const SimResult& r, const std::vector<std::size_t>& targets) {
     out += name_of(r, targets[i]);
   }
   return out;
+}
+
+// The closest distance to a target by time t: the least of its CPAs passed so far (the run's
+// closest may come later, when the own ship closes it again on the way back to its route).
+std::optional<double> closest_by(const SimResult& r, std::size_t target, double t_s) {
+  std::optional<double> closest;
+  for (const Event& e : r.events) {
+    if (e.kind == EventKind::Cpa && e.target == target && e.t_s <= t_s)
+      closest = std::min(closest.value_or(e.value), e.value);
+  }
+  return closest;
 }
 
 std::string closest_list(const SimResult& r) {
@@ -73,8 +86,11 @@ std::string keyframe_caption(const SimResult& r, const KeyFrame& k) {
       return head + "the own ship starts to " + first_action();
     case KeyFrameKind::ClearOfFirst: {
       std::string text = head + "the own ship is clear of " + target;
-      if (k.target)
-        text += fmt::format(" (closest {:.0f} m)", r.outcomes[*k.target].min_distance_m);
+      if (k.target) {
+        const double passed = in.decision.targets[*k.target].range_m;
+        text +=
+            fmt::format(" (closest {:.0f} m)", closest_by(r, *k.target, k.t_s).value_or(passed));
+      }
       return text + (acting.empty() ? "" : fmt::format(" and still acts for {}", names(r, acting)));
     }
     case KeyFrameKind::ActionFor:
