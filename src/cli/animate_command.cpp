@@ -67,7 +67,8 @@ int run_animate(const AnimateOptions& o) {
   const bool terminal = stderr_is_terminal();
 
   const std::vector<pipeline::ScenarioInput> inputs = o.inputs.load();
-  pipeline::check_replay_spacing(inputs, s.every_s, o.speed ? "--speed/--fps" : "--every");
+  pipeline::check_replay_spacing(inputs, s.every_s, o.speed ? "--speed/--fps" : "--every",
+                                 s.formats.html && !s.frames_beside);
   const io::OutputLock lock(o.output_dir);
   for (const pipeline::ScenarioInput& input : inputs) {
     std::optional<Progress> bar;

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
+#include <new>
 
 #include "animate_command.hpp"
 #include "generate_command.hpp"
@@ -88,6 +89,15 @@ int run(int argc, char** argv) {
     return kExitUsage;
   } catch (const std::filesystem::filesystem_error& e) {
     std::cerr << "vochart: error: " << one_line(e.what()) << "\n";
+    return kExitUsage;
+  } catch (const std::bad_alloc&) {
+    // Not a fault of vochart's: the runs asked for hold more than the machine gives (a run keeps
+    // every control instant of every ship, for the figures drawn from it). A folder not finished is
+    // not written.
+    std::cerr << "vochart: error: out of memory: the runs hold more than this machine gives "
+                 "(a run keeps every control instant of every ship); shorten duration_s, "
+                 "lengthen control_period_s, take fewer targets or run fewer scenarios at once "
+                 "(--jobs)\n";
     return kExitUsage;
   } catch (const std::exception& e) {
     std::cerr << "vochart: internal error: " << one_line(e.what()) << "\n";

@@ -4,7 +4,7 @@ namespace vochart::cli {
 
 pipeline::Overrides InputOptions::overrides() const {
   pipeline::Overrides out;
-  if (seed) out.push_back({"seed", std::to_string(*seed), "--seed " + std::to_string(*seed)});
+  if (seed) out.push_back({"seed", *seed, "--seed " + *seed});
   for (const std::string& s : set) out.push_back(io::parse_set_override(s));
   return out;
 }

@@ -2,7 +2,6 @@
 // Options every scenario command shares: the scenarios and the overrides applied to each.
 
 #include <CLI/CLI.hpp>
-#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,7 +12,8 @@ namespace vochart::cli {
 
 struct InputOptions {
   std::vector<std::string> scenarios;
-  std::optional<std::uint64_t> seed;
+  /// As typed: checked as `--set seed=…` is, so that "-5" or "0x10" are refused as in a file.
+  std::optional<std::string> seed;
   std::vector<std::string> set;  ///< KEY=VALUE overrides
 
   /// --seed and --set as overrides (InputError for a malformed --set).

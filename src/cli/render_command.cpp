@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <charconv>
+#include <cmath>
 #include <iostream>
 
 #include "app.hpp"
@@ -27,7 +28,8 @@ std::vector<double> parse_frame_times(const std::string& spec) {
     start = comma + 1;
     double t = 0.0;
     const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), t);
-    if (part.empty() || ec != std::errc{} || end != part.data() + part.size() || t < 0.0) {
+    if (part.empty() || ec != std::errc{} || end != part.data() + part.size() ||
+        !std::isfinite(t) || t < 0.0) {
       throw InputError("--frames: '" + part +
                        "' is not a time in seconds (want auto or T1,T2,...)");
     }

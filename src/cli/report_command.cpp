@@ -25,7 +25,8 @@ void add_common_options(CLI::App* cmd, ReportOptions& o) {
                   "Folder with scenario.html.mustache, index.html.mustache, style.css");
   cmd->add_option("--palette", o.palette, "day, dusk, night or print (default: day)");
   cmd->add_option("--player-every", o.player_every_s,
-                  "Replay player: simulated seconds per frame (default 10)")
+                  "Replay player: simulated seconds per frame (default 10, wider for a run "
+                  "too long to embed at most 720 frames)")
       ->check(CLI::Range(0.1, 1e6));
   cmd->add_option("--player-size", o.player_size,
                   "Replay player frame size WxH in px (default 640x480)");
@@ -35,6 +36,14 @@ void add_common_options(CLI::App* cmd, ReportOptions& o) {
   cmd->add_flag(
       "--frames-beside", o.frames_beside,
       "Replay player frames as frames/NNNN.png beside index.html (relative links), not embedded");
+}
+
+constexpr double kPlayerEveryS = 10.0;
+
+void check_player_spacing(const std::vector<pipeline::ScenarioInput>& inputs,
+                          const ReportOptions& o) {
+  pipeline::check_replay_spacing(inputs, o.player_every_s.value_or(kPlayerEveryS), "--player-every",
+                                 o.player_every_s && !o.frames_beside);
 }
 
 // Every option is checked here, before anything is simulated or written.
@@ -47,15 +56,20 @@ pipeline::ReportSettings settings_of(const ReportOptions& o) {
   const anim::FrameSize player_size = anim::parse_frame_size(o.player_size, "--player-size");
   const anim::ReplayViewMode view = anim::parse_replay_view(o.player_view, "--player-view");
   if (o.replay) {
-    s.replay = pipeline::PlayerSettings{o.player_every_s, 10,        player_size,
-                                        o.frames_beside,  s.palette, view};
+    s.replay = pipeline::PlayerSettings{o.player_every_s.value_or(kPlayerEveryS),
+                                        10,
+                                        player_size,
+                                        o.frames_beside,
+                                        s.palette,
+                                        view,
+                                        !o.player_every_s};
   }
   return s;
 }
 
 int batch(const std::vector<pipeline::ScenarioInput>& inputs, const ReportOptions& o) {
   const pipeline::ReportSettings settings = settings_of(o);
-  if (o.replay) pipeline::check_replay_spacing(inputs, o.player_every_s, "--player-every");
+  if (o.replay) check_player_spacing(inputs, o);
   const report::Templates templates = report::load_templates(o.templates);
   const io::OutputLock lock(o.output_dir);
   Progress progress(inputs.size(), stderr_is_terminal());
@@ -108,8 +122,9 @@ int run_report(const ReportOptions& o) {
   const pipeline::ReportSettings settings = settings_of(o);
   const report::Templates templates = report::load_templates(o.templates);
   const std::vector<pipeline::ScenarioInput> inputs = o.inputs.load();
-  if (o.replay) pipeline::check_replay_spacing(inputs, o.player_every_s, "--player-every");
+  if (o.replay) check_player_spacing(inputs, o);
   const io::OutputLock lock(o.output_dir);
+  pipeline::require_report_folders(inputs, settings);
   for (const pipeline::ScenarioInput& input : inputs) {
     const pipeline::ScenarioReport r = pipeline::report_scenario(input, settings, templates);
     std::cout << fmt::format("{}: {} -> {}\n", r.result.scenario.name,

@@ -17,11 +17,12 @@ struct ReportOptions {
   std::filesystem::path output_dir = "output";
   std::optional<std::filesystem::path> templates;  ///< default: the embedded templates/
   std::string palette = "day";
-  std::size_t jobs = 0;          ///< 0: every core
-  bool check = false;            ///< batch: exit 1 when any scenario failed
-  bool check_colreg = false;     ///< batch: as check, and exit 1 when a COLREG rule check failed
-  bool replay = false;           ///< add the replay player (`report` turns it on)
-  double player_every_s = 10.0;  ///< simulated seconds between player frames
+  std::size_t jobs = 0;       ///< 0: every core
+  bool check = false;         ///< batch: exit 1 when any scenario failed
+  bool check_colreg = false;  ///< batch: as check, and exit 1 when a COLREG rule check failed
+  bool replay = false;        ///< add the replay player (`report` turns it on)
+  /// Simulated seconds between player frames; none: 10, widened for a run too long to embed.
+  std::optional<double> player_every_s;
   std::string player_size = "640x480";
   std::string player_view = "auto";  ///< auto, fit or follow
   bool frames_beside = false;        ///< player frames in frames/ beside index.html, not embedded

@@ -68,4 +68,22 @@ std::vector<std::string> unique_column_stems(const std::vector<std::string>& shi
   return made_unique(bases, {}, same);
 }
 
+bool is_scenario_output_name(const std::string& name) {
+  static const std::set<std::string> files{"index.html",     "summary.json",  "events.json",
+                                           "trajectory.csv", "spacetime.png", "replay.mp4",
+                                           "replay.png",     "replay.html",   "frames"};
+  if (files.count(name) > 0) return true;
+  const auto starts = [&](const std::string& p) { return name.rfind(p, 0) == 0; };
+  const auto ends = [&](const std::string& e) {
+    return name.size() > e.size() && name.compare(name.size() - e.size(), e.size(), e) == 0;
+  };
+  if (starts("frames/")) {
+    const std::string rest = name.substr(7);
+    return ends(".png") && rest.size() > 4 &&
+           std::all_of(rest.begin(), rest.end() - 4, [](char c) { return c >= '0' && c <= '9'; });
+  }
+  const bool figure = starts("frame-") || starts("plot-") || starts("composite.");
+  return figure && (ends(".png") || ends(".svg") || ends(".pdf"));
+}
+
 }  // namespace vochart::io

@@ -1,6 +1,7 @@
 #include "vochart/io/safe_write.hpp"
 
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <sys/file.h>
 #include <sys/stat.h>
 
@@ -104,6 +105,24 @@ fs::path output_folder(const fs::path& root, const std::string& name) {
     throw InputError(folder.string() + ": exists and is not a folder");
   }
   return folder;
+}
+
+void require_replaceable(const fs::path& folder,
+                         const std::function<bool(const std::string& name)>& owned) {
+  std::error_code ec;
+  const fs::file_status status = fs::symlink_status(folder, ec);
+  if (ec || !fs::exists(status)) return;  // missing: nothing to lose
+  if (fs::is_symlink(status)) return;     // StagedFolder refuses it and says so
+  const std::string advice = ": a run replaces this folder whole; move it or choose another -o";
+  if (!fs::is_directory(status)) throw InputError(folder.string() + ": exists and is not a folder");
+  for (fs::recursive_directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = fs::relative(it->path(), folder, ec).generic_string();
+    if (!owned(name)) {
+      throw InputError(fmt::format("{}: holds '{}', which vochart did not write{}", folder.string(),
+                                   name, advice));
+    }
+  }
+  if (ec) throw InputError(system_error(folder.string() + ": cannot list", ec.value()) + advice);
 }
 
 }  // namespace vochart::io

@@ -63,9 +63,9 @@ void check_timing(const YamlReader& root, const Scenario& s) {
   const std::optional<double> substeps = whole_ratio(s.control_period_s, s.step_s);
   if (!substeps) {
     fail_first({{root, "control_period_s"}, {root, "integration_step_s"}},
-               fmt::format("must be a whole multiple (1, 2, 3, …) of integration_step_s ({:g} s); "
-                           "control_period_s is {:g} s",
-                           s.step_s, s.control_period_s));
+               fmt::format("control_period_s ({:g} s) must be a whole multiple (1, 2, 3, …) of "
+                           "integration_step_s ({:g} s)",
+                           s.control_period_s, s.step_s));
   }
   if (*substeps > kMaxStepsPerControlPeriod) {
     fail_first(
@@ -77,9 +77,9 @@ void check_timing(const YamlReader& root, const Scenario& s) {
   }
   if (!whole_ratio(s.output_interval_s, s.control_period_s)) {
     fail_first({{root, "output_interval_s"}, {root, "control_period_s"}},
-               fmt::format("must be a whole multiple (1, 2, 3, …) of control_period_s ({:g} s); "
-                           "output_interval_s is {:g} s",
-                           s.control_period_s, s.output_interval_s));
+               fmt::format("output_interval_s ({:g} s) must be a whole multiple (1, 2, 3, …) of "
+                           "control_period_s ({:g} s)",
+                           s.output_interval_s, s.control_period_s));
   }
   if (s.control_period_s > s.duration_s * (1.0 + 1e-9)) {
     fail_first({{root, "duration_s"}, {root, "control_period_s"}},
@@ -198,10 +198,24 @@ void check_model(const YamlReader& root, const YamlReader& own, const Scenario& 
   const double loop_radius = closed_loop_spectral_radius(s.own_model, s.step_s, substeps);
   if (loop_radius < 1.0) return;
   const int stable = largest_stable_steps_per_control(s.own_model, s.step_s, substeps - 1);
-  const std::string hint =
-      stable == 0 ? "it is unstable at every control period with this integration step"
-                  : fmt::format("with this model it is stable for control_period_s up to {:g} s",
-                                stable * s.step_s);
+  std::string hint;
+  if (stable > 0) {
+    hint = fmt::format("with this model it is stable for control_period_s up to {:g} s",
+                       stable * s.step_s);
+  } else {
+    // Unstable at every shorter period: a longer one may hold (the search is bounded).
+    const int longest =
+        static_cast<int>(std::min(kMaxStepsPerControlPeriod, 100.0 * substeps + 1000.0));
+    const int above = smallest_stable_steps_above(s.own_model, s.step_s, substeps, longest);
+    hint = above > 0 ? fmt::format(
+                           "no shorter control period is stable with this integration step; "
+                           "the shortest longer one that is: control_period_s = {:g} s",
+                           above * s.step_s)
+                     : fmt::format(
+                           "no control period up to {:g} s is stable with this integration "
+                           "step",
+                           longest * s.step_s);
+  }
   fail_first({{root, "control_period_s"}, {own, "model"}, {root, "integration_step_s"}},
              fmt::format("the autopilot diverges at control_period_s = {:g} s (model {}: K = {:g} "
                          "1/s, T = {:g} s, τ = {:g} s, KP/KI/KD = {:g}/{:g}/{:g}; closed-loop "

@@ -27,7 +27,8 @@ bool is_whole(const std::string& s) {
 std::uint64_t whole_at(const YamlReader& item) {
   const YAML::Node& n = item.node();
   if (!n.IsScalar() || !is_whole(n.Scalar()))
-    item.fail("expected a whole number from 0 to 10^19 (a seed)");
+    item.fail(
+        "expected a whole number from 0 to 9999999999999999999 (a seed of 19 digits at most)");
   return std::stoull(n.Scalar());
 }
 
@@ -72,7 +73,10 @@ void read_seeds(const YamlReader& r, SweepSpec& s) {
     const unsigned long long count = seeds.whole_or("count", 0);
     seeds.require(count >= 1 && count <= kMaxSweepSeeds, "count",
                   "must be from 1 to " + std::to_string(kMaxSweepSeeds));
-    seeds.require(from <= UINT64_MAX - count, "from", "from + count must stay below 2^64");
+    // A scenario's seed has at most 19 digits, as the files and runs.csv write it.
+    constexpr unsigned long long kMaxSeed = 9'999'999'999'999'999'999ULL;
+    seeds.require(from <= kMaxSeed - (count - 1), "from",
+                  "the last seed, from + count - 1, must not pass 9999999999999999999");
     s.seed_range = {from, count};
     s.seeds.reserve(count);
     for (unsigned long long k = 0; k < count; ++k) s.seeds.push_back(from + k);

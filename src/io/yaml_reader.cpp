@@ -172,7 +172,8 @@ unsigned long long YamlReader::whole_or(const char* key, unsigned long long fall
   const std::string& s = value.Scalar();
   if (s.empty() || !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; }) ||
       s.size() > 19) {
-    fail_at(value, key, "expected a whole number from 0 to 10^19, found '" + s + "'");
+    fail_at(value, key,
+            "expected a whole number from 0 to 9999999999999999999 (19 digits), found '" + s + "'");
   }
   return std::stoull(s);
 }

@@ -112,4 +112,18 @@ int largest_stable_steps_per_control(const ShipModel& model, double step_s, int 
   return max_steps;
 }
 
+int smallest_stable_steps_above(const ShipModel& model, double step_s, int steps, int max_steps) {
+  const StepMap step = rk4_step_map(model.dynamics, step_s);
+  const std::array<double, 3> c = pid_increments(model.autopilot);
+  Matrix3 phi = Matrix3::Identity();
+  Vector3 gamma = Vector3::Zero();
+  for (int n = 1; n <= max_steps; ++n) {
+    gamma = step.m * gamma + step.g;
+    phi = step.m * phi;
+    if (!phi.allFinite() || !gamma.allFinite()) return 0;
+    if (n > steps && closed_loop_radius(phi, gamma, c) < 1.0) return n;
+  }
+  return 0;
+}
+
 }  // namespace vochart

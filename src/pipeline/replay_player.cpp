@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "vochart/anim/schedule.hpp"
 #include "vochart/core/errors.hpp"
 #include "vochart/core/parallel.hpp"
@@ -12,15 +15,36 @@
 
 namespace vochart::pipeline {
 
+std::size_t player_frame_count(double end_s, double every_s) {
+  return static_cast<std::size_t>(std::floor(end_s / every_s + 1e-9)) + 1;
+}
+
+double widened_spacing_s(double every_s, double end_s) {
+  if (player_frame_count(end_s, every_s) <= kMaxEmbeddedFrames) return every_s;
+  // The count fits once end / spacing < cap: from the multiple just below that, step up (the
+  // count's rounding decides the last step).
+  double m = std::max(1.0, std::floor(end_s / (static_cast<double>(kMaxEmbeddedFrames) * every_s)));
+  while (player_frame_count(end_s, m * every_s) > kMaxEmbeddedFrames) m += 1.0;
+  return m * every_s;
+}
+
 void check_replay_spacing(const std::vector<ScenarioInput>& inputs, double every_s,
-                          std::string_view option) {
+                          std::string_view option, bool embedded_as_given) {
   for (const ScenarioInput& input : inputs) {
+    const Scenario& sc = input.scenario;
     try {
       // pipeline runs record every control instant (simulate's default).
-      anim::check_frame_spacing(every_s, input.scenario.control_period_s);
+      anim::check_frame_spacing(every_s, sc.control_period_s);
     } catch (const InputError& e) {
-      throw InputError(
-          fmt::format("{} {:g}: {}: {}", option, every_s, input.scenario.name, e.what()));
+      throw InputError(fmt::format("{} {:g}: {}: {}", option, every_s, sc.name, e.what()));
+    }
+    const std::size_t frames = player_frame_count(sc.duration_s, every_s);
+    if (embedded_as_given && frames > kMaxEmbeddedFrames) {
+      throw InputError(fmt::format(
+          "{} {:g}: {}: {} frames over its {:g} s, more than the {} a page embeds; take {} {:g} "
+          "or more, or --frames-beside",
+          option, every_s, sc.name, frames, sc.duration_s, kMaxEmbeddedFrames, option,
+          widened_spacing_s(every_s, sc.duration_s)));
     }
   }
 }
@@ -28,12 +52,15 @@ void check_replay_spacing(const std::vector<ScenarioInput>& inputs, double every
 report::Player build_player(const SimResult& result, const PlayerSettings& settings,
                             const std::filesystem::path& folder, std::size_t threads,
                             const ProgressFn& progress) {
-  const std::vector<anim::ReplayFrame> schedule = anim::frame_schedule(result, settings.every_s);
+  const double every_s = settings.widen && !settings.frames_beside
+                             ? widened_spacing_s(settings.every_s, result.end_s())
+                             : settings.every_s;
+  const std::vector<anim::ReplayFrame> schedule = anim::frame_schedule(result, every_s);
   const anim::ReplayView view = anim::plan_replay_view(result, settings.view);
   const chart::Palette& palette = chart::palette(settings.palette);
   report::Player player;
   player.fps = settings.fps;
-  player.every_s = settings.every_s;
+  player.every_s = every_s;
   player.width_px = settings.size.width_px;
   player.height_px = settings.size.height_px;
   player.linked_frames = settings.frames_beside;

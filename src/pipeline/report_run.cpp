@@ -16,6 +16,7 @@
 #include "vochart/core/errors.hpp"
 #include "vochart/core/parallel.hpp"
 #include "vochart/io/commit_queue.hpp"
+#include "vochart/io/output_names.hpp"
 #include "vochart/io/result_writer.hpp"
 #include "vochart/io/safe_write.hpp"
 #include "vochart/pipeline/runs.hpp"
@@ -260,8 +261,14 @@ std::shared_ptr<ReportWork> report_work(const ScenarioInput& input, const Report
 
 }  // namespace
 
+void require_report_folders(std::span<const ScenarioInput> inputs, const ReportSettings& settings) {
+  for (const ScenarioInput& input : inputs)
+    io::require_replaceable(settings.output_dir / input.folder, io::is_scenario_output_name);
+}
+
 ScenarioReport report_scenario(const ScenarioInput& input, const ReportSettings& settings,
                                const report::Templates& templates) {
+  require_report_folders({&input, 1}, settings);
   const std::size_t threads = settings.threads == 0 ? default_threads() : settings.threads;
   std::exception_ptr error;
   std::optional<StagedReport> written;
@@ -280,6 +287,7 @@ BatchOutcome run_batch(const std::vector<ScenarioInput>& inputs, const ReportSet
                        const report::Templates& templates, const ProgressFn& progress) {
   BatchOutcome outcome;
   outcome.reports.resize(inputs.size());
+  require_report_folders(inputs, settings);
   const std::size_t threads = settings.threads == 0 ? default_threads() : settings.threads;
   // The index files describe one whole batch and are written last: an earlier batch's are
   // removed first, so a batch that stops part way leaves no index that disagrees with the

@@ -82,6 +82,48 @@ TEST_CASE("simulate writes into -o and the seed option changes the run", "[cli]"
   fs::remove_all(dir);
 }
 
+TEST_CASE("the seed option is read as the file's seed is: a whole number of 19 digits at most",
+          "[cli][errors]") {
+  const fs::path dir = fresh_dir("seed-bad");
+  const std::string paper = scenario("tian2015-scenario1.yaml");
+  // Negative numbers would wrap round as unsigned ones, hex is not a scenario's number, and 20
+  // digits pass every seed.
+  for (const char* seed : {"-5", "-18446744073709551615", "0x10", "10000000000000000000",
+                           "18446744073709551616", "1.5"}) {
+    INFO(seed);
+    const Run r = run_vochart("simulate " + paper + " -o a --seed " + seed, dir);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains(std::string("--seed ") + seed +
+                               ": key 'seed': expected a whole "
+                               "number from 0 to "
+                               "9999999999999999999") &&
+                          Contains(std::string("found '") + seed + "'"));
+    CHECK_FALSE(fs::exists(dir / "a"));
+  }
+  REQUIRE(run_vochart("simulate " + paper + " -o a --seed 9999999999999999999", dir).exit_code ==
+          0);
+  CHECK(slurp(dir / "a/tian2015-scenario1/summary.json").find("9999999999999999999") !=
+        std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("render --frames refuses what is not a time in seconds, and writes nothing",
+          "[cli][errors]") {
+  const fs::path dir = fresh_dir("frames-bad");
+  const std::string paper = scenario("tian2015-scenario1.yaml");
+  for (const char* frames : {"nan", "10,inf", "-1", "10,x", "", "10,,20"}) {
+    INFO("'" << frames << "'");
+    const Run r = run_vochart("render " + paper + " -o a --frames '" + frames + "'", dir);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains("is not a time in seconds"));
+    CHECK_FALSE(fs::exists(dir / "a"));
+  }
+  const Run down = run_vochart("render " + paper + " -o a --frames 20,10", dir);
+  CHECK(down.exit_code == 2);
+  CHECK_THAT(down.err, Contains("--frames: times must increase"));
+  fs::remove_all(dir);
+}
+
 TEST_CASE("the set option changes a scenario key by its path and the outputs record it",
           "[cli][set]") {
   const fs::path dir = fresh_dir("set");

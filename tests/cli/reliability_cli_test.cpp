@@ -13,6 +13,7 @@
 
 #include "support/cli_run.hpp"
 #include "support/paths.hpp"
+#include "vochart/core/sanitizers.hpp"
 
 using Catch::Matchers::Contains;
 namespace fs = std::filesystem;
@@ -178,4 +179,31 @@ TEST_CASE("the next run removes what a killed run left in the output folder", "[
   std::sort(left.begin(), left.end());
   CHECK(left ==
         std::vector<std::string>{"a", "a/events.json", "a/summary.json", "a/trajectory.csv"});
+}
+
+TEST_CASE("a run that needs more memory than the machine gives says so and exits 2",
+          "[cli][errors]") {
+  if (vochart::kSanitizerMalloc) {
+    WARN("a sanitizer reserves more address space than the limit this test sets");
+    return;
+  }
+  const fs::path dir = fresh_dir("oom");
+  // Ten targets for 30 000 s: about 700 MB of recorded instants, over a 600 MB address space.
+  std::string text =
+      "name: big\nduration_s: 30000\n"
+      "own_ship: {x_m: 0, y_m: 0, course_deg: 0, speed_mps: 5}\ntargets:\n";
+  for (int i = 0; i < 10; ++i) {
+    text += "  - {name: T" + std::to_string(i) + ", x_m: " + std::to_string(-9000 + 2000 * i) +
+            ", y_m: 15000, course_deg: 180, speed_mps: 4}\n";
+  }
+  std::ofstream(dir / "big.yaml") << text;
+  const std::string cmd = "cd '" + dir.string() + "' && (ulimit -v 600000; '" + binary() +
+                          "' simulate big.yaml -o out) > out.txt 2> err.txt";
+  const int status = std::system(cmd.c_str());
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 2);
+  const std::string err = slurp(dir / "err.txt");
+  CHECK_THAT(err, Contains("vochart: error: out of memory") && Contains("duration_s"));
+  CHECK_FALSE(fs::exists(dir / "out/big/trajectory.csv"));
+  fs::remove_all(dir);
 }

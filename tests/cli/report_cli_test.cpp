@@ -81,7 +81,8 @@ TEST_CASE("an existing report is replaced only when the new one is complete",
           "[cli][report][safety]") {
   const fs::path dir = fresh_dir("replace");
   fs::create_directories(dir / "out/tian2015-scenario1");
-  std::ofstream(dir / "out/tian2015-scenario1/old.txt") << "old";
+  // An older report: a figure the new one no longer draws.
+  std::ofstream(dir / "out/tian2015-scenario1/frame-z.png") << "old";
   // A broken template fails the run after the figures are drawn: the old report must survive.
   fs::create_directories(dir / "tpl");
   std::ofstream(dir / "tpl/scenario.html.mustache") << "{{#unclosed}}";
@@ -91,14 +92,66 @@ TEST_CASE("an existing report is replaced only when the new one is complete",
       "report " + scenario_path("tian2015-scenario1.yaml") + " -o out --templates tpl", dir);
   CHECK(bad.exit_code == 2);
   CHECK_THAT(bad.err, Contains("scenario.html.mustache"));
-  CHECK(slurp(dir / "out/tian2015-scenario1/old.txt") == "old");
+  CHECK(slurp(dir / "out/tian2015-scenario1/frame-z.png") == "old");
   CHECK(std::distance(fs::directory_iterator(dir / "out"), fs::directory_iterator()) == 1);
   // A good run replaces it whole.
   REQUIRE(run_vochart("report " + scenario_path("tian2015-scenario1.yaml") + " -o out", dir)
               .exit_code == 0);
-  CHECK_FALSE(fs::exists(dir / "out/tian2015-scenario1/old.txt"));
+  CHECK_FALSE(fs::exists(dir / "out/tian2015-scenario1/frame-z.png"));
   CHECK(fs::is_regular_file(dir / "out/tian2015-scenario1/index.html"));
   CHECK(std::distance(fs::directory_iterator(dir / "out"), fs::directory_iterator()) == 1);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("report and batch refuse to replace a folder that holds what vochart did not write",
+          "[cli][report][safety]") {
+  const fs::path dir = fresh_dir("foreign");
+  const std::string scenario = scenario_path("tian2015-scenario1.yaml");
+  const fs::path target = dir / "out/tian2015-scenario1";
+  // The user's file beside what vochart writes, at the top and in a subfolder.
+  for (const std::string foreign : {"notes.txt", "mine/x.yaml"}) {
+    INFO(foreign);
+    fs::remove_all(dir / "out");
+    fs::create_directories((target / foreign).parent_path());
+    std::ofstream(target / "index.html") << "old page";
+    std::ofstream(target / foreign) << "precious";
+    for (const std::string& command :
+         {"report " + scenario + " -o out", "batch " + scenario + " -o out"}) {
+      INFO(command);
+      const Run r = run_vochart(command, dir);
+      CHECK(r.exit_code == 2);
+      CHECK_THAT(r.err, Contains(fs::path(foreign).begin()->string()) &&
+                            Contains("which vochart did not write") && Contains("-o"));
+      CHECK(slurp(target / foreign) == "precious");
+      CHECK(slurp(target / "index.html") == "old page");
+      CHECK(std::distance(fs::directory_iterator(dir / "out"), fs::directory_iterator()) == 1);
+    }
+  }
+  // A file of the report's name.
+  fs::remove_all(dir / "out");
+  fs::create_directories(dir / "out");
+  std::ofstream(target) << "precious";
+  const Run file = run_vochart("report " + scenario + " -o out", dir);
+  CHECK(file.exit_code == 2);
+  CHECK_THAT(file.err, Contains("exists and is not a folder"));
+  CHECK(slurp(target) == "precious");
+  // A scenario named like the folder it is read from, reported into the folder above.
+  fs::create_directories(dir / "work/scenarios");
+  std::string text = slurp(scenario);
+  text.replace(text.find("name: tian2015-scenario1"), 24, "name: scenarios");
+  std::ofstream(dir / "work/scenarios/my.yaml") << text;
+  const Run own = run_vochart("report scenarios/my.yaml -o .", dir / "work");
+  CHECK(own.exit_code == 2);
+  CHECK_THAT(own.err, Contains("'my.yaml'"));
+  CHECK(slurp(dir / "work/scenarios/my.yaml") == text);
+  // What vochart wrote there, the player's frames too, is replaced.
+  fs::remove_all(dir / "out");
+  fs::create_directories(target / "frames");
+  std::ofstream(target / "frames/0001.png") << "old";
+  std::ofstream(target / "summary.json") << "{}";
+  REQUIRE(run_vochart("report " + scenario + " -o out", dir).exit_code == 0);
+  CHECK_FALSE(fs::exists(target / "frames"));
+  CHECK(fs::is_regular_file(target / "index.html"));
   fs::remove_all(dir);
 }
 
@@ -109,5 +162,18 @@ TEST_CASE("report refuses an unknown palette before writing anything", "[cli][re
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Contains("neon"));
   CHECK_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("report refuses a player spacing that would embed more frames than a page holds",
+          "[cli][report][errors]") {
+  const fs::path dir = fresh_dir("player-cap");
+  const std::string paper = scenario_path("tian2015-scenario1.yaml");
+  const Run r = run_vochart("report " + paper + " -o out --player-every 0.1", dir);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Contains("--player-every 0.1: tian2015-scenario1: 9001 frames over its 900 s, "
+                             "more than the 720 a page embeds; take --player-every 1.3 or more, "
+                             "or --frames-beside"));
+  CHECK_FALSE(fs::exists(dir / "out/tian2015-scenario1"));
   fs::remove_all(dir);
 }

@@ -82,6 +82,13 @@ TEST_CASE("an output interval that is not a whole multiple of at least one perio
   // A control period shorter than the step rounds to 0 steps.
   check_refusal({valid_plus("integration_step_s: 0.1\ncontrol_period_s: 0.01"), "control_period_s",
                  4, "whole multiple"});
+  // The message names both periods the way round they are, whichever key the file has.
+  check_refusal({valid_plus("control_period_s: 0.03"), "control_period_s", 3,
+                 "output_interval_s (1 s) must be a whole multiple (1, 2, 3, …) of "
+                 "control_period_s (0.03 s)"});
+  check_refusal({valid_plus("integration_step_s: 1"), "integration_step_s", 3,
+                 "control_period_s (0.1 s) must be a whole multiple (1, 2, 3, …) of "
+                 "integration_step_s (1 s)"});
 }
 
 TEST_CASE("a run shorter than one control period is refused, so validate catches it",
@@ -117,6 +124,19 @@ TEST_CASE("the paper's autopilot loads at control periods to 0.2 s and is refuse
       io::load_scenario_text(valid_plus("control_period_s: " + std::to_string(largest) +
                                         "\noutput_interval_s: " + std::to_string(largest)),
                              "ok.yaml"));
+  // The paper's loop is unstable at one 1 ms step per control period but not at two: the hint
+  // names the longer period, and that period loads.
+  const ScenarioError shortest =
+      error_of(valid_plus("integration_step_s: 0.001\ncontrol_period_s: 0.001\nduration_s: 100"));
+  CHECK(shortest.key() == "control_period_s");
+  CHECK_THAT(shortest.what(), Contains("the shortest longer one that is: control_period_s = "));
+  const std::string hinted = shortest.what();
+  const double longer = std::stod(hinted.substr(hinted.rfind("= ") + 2));
+  CHECK(longer > 0.001);
+  CHECK_NOTHROW(io::load_scenario_text(
+      valid_plus("integration_step_s: 0.001\ncontrol_period_s: " + std::to_string(longer) +
+                 "\nduration_s: 100\noutput_interval_s: 1"),
+      "ok.yaml"));
   // Gains that cannot hold a course at the default period are blamed on the model.
   const ScenarioError gains = error_of(model("kp: -2"));
   CHECK(gains.key() == "own_ship.model");

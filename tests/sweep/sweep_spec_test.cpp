@@ -107,6 +107,10 @@ TEST_CASE("every spec mistake is one located error naming the key", "[sweep][spe
       {"scenarios: [a.yaml]\nseeds: {from: 1, count: 0}\n",
        "study.sweep.yaml:2:25: key 'seeds.count': must be from 1 to 10000000"},
       {"scenarios: [a.yaml]\nseeds: {from: 1}\n", "key 'seeds.count': missing"},
+      // The last seed must be one a scenario can hold: no run starts that a later row refuses.
+      {"scenarios: [a.yaml]\nseeds: {from: 9999999999999999998, count: 5}\n",
+       "study.sweep.yaml:2:15: key 'seeds.from': the last seed, from + count - 1, must not pass "
+       "9999999999999999999"},
       {"scenarios: [a.yaml]\nseeds: [1, 2, 1]\n",
        "study.sweep.yaml:2:15: key 'seeds[2]': seed 1 is listed twice"},
       {"scenarios: [a.yaml]\nseeds: [-3]\n", "key 'seeds[0]': expected a whole number"},

@@ -17,6 +17,10 @@ std::string safe_folder_name(const std::string& scenario_name);
 /// files (index.html, summary.json, junit.xml).
 std::vector<std::string> unique_folder_names(const std::vector<std::string>& scenario_names);
 
+/// Whether `name` (a file, or "frames/NNNN.png" inside the player's frames folder) is one that
+/// simulate, render, report or animate write in a scenario's folder.
+bool is_scenario_output_name(const std::string& name);
+
 /// One CSV column stem per ship name, in order: letters, digits, '-' and '_' kept, anything else
 /// '_', made unique among them.
 std::vector<std::string> unique_column_stems(const std::vector<std::string>& ship_names);

@@ -26,6 +26,12 @@ void write_file_atomic(const std::filesystem::path& file, std::string_view conte
 /// link or not a folder, or cannot be made; `name` must be one path component.
 std::filesystem::path output_folder(const std::filesystem::path& root, const std::string& name);
 
+/// Throws InputError unless `folder` is missing, or a real folder whose every entry `owned`
+/// accepts (a name the run would write there itself; a subfolder's entries are asked by
+/// "sub/name"): a run that replaces the folder whole must not delete what it did not write.
+void require_replaceable(const std::filesystem::path& folder,
+                         const std::function<bool(const std::string& name)>& owned);
+
 /// An output folder that replaces an existing one only when complete: files go into a hidden
 /// staging folder beside it, and commit() swaps it into place; destroyed uncommitted, the
 /// staging folder is removed and the old folder is untouched.

@@ -24,4 +24,9 @@ double closed_loop_spectral_radius(const ShipModel& model, double step_s, int st
 /// closed loop; 0 when even one step does not.
 int largest_stable_steps_per_control(const ShipModel& model, double step_s, int max_steps);
 
+/// The smallest n in (steps, max_steps] whose control period of n steps gives a stable closed
+/// loop, 0 when there is none: a loop unstable at short periods (the derivative term acting on
+/// one step's change) may settle at longer ones.
+int smallest_stable_steps_above(const ShipModel& model, double step_s, int steps, int max_steps);
+
 }  // namespace vochart

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -77,8 +78,13 @@ struct ScenarioReport {
   double run_time_s = 0.0;  ///< wall time to simulate and write
 };
 
+/// InputError unless each input's report folder in settings.output_dir is missing or holds only
+/// what vochart writes there: a report replaces its folder whole, and must not take a folder of
+/// the user's that happens to have the scenario's name (checked before anything runs).
+void require_report_folders(std::span<const ScenarioInput> inputs, const ReportSettings& settings);
+
 /// One self-contained page with every figure and data file beside it, in output_dir/<name>/,
-/// replacing the folder there only when all of it is written.
+/// replacing the folder there only when all of it is written (require_report_folders first).
 ScenarioReport report_scenario(const ScenarioInput& input, const ReportSettings& settings,
                                const report::Templates& templates);
 
