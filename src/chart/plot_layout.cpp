@@ -171,25 +171,31 @@ DisplayList draw_plot(const PlotSpec& spec, double width_mm, double height_mm, c
   if (axis_y.clipped_low) clip_note(true, spec.y_min_limit);
   if (axis_y.clipped_high) clip_note(false, spec.y_max_limit);
 
+  // The levels' lines and labels: made first, so that the key-frame labels keep clear of the
+  // level labels, and added after the key frames, as they are drawn.
+  DisplayList levels;
   for (const PlotLevel& l : spec.levels) {
     const double y = py(l.value);
-    out.add(Layer::Hazards, "plot:level",
-            Path{{{area.x_mm, y}, {area.right_mm(), y}},
-                 false,
-                 stroke(l.token, st.medium_mm, st.dash_mm),
-                 std::nullopt});
+    levels.add(Layer::Hazards, "plot:level",
+               Path{{{area.x_mm, y}, {area.right_mm(), y}},
+                    false,
+                    stroke(l.token, st.medium_mm, st.dash_mm),
+                    std::nullopt});
     Text t = token_text(st, l.label, {area.right_mm() - st.gap_mm, y - st.gap_mm * 0.5},
                         Anchor::BottomRight, l.token);
     t.backing = FillStyle{st.paper, 0.8};
-    out.add(Layer::Text, "plot:level-label", t);
+    levels.add(Layer::Text, "plot:level-label", t);
   }
   // Key-frame labels at the top, each beside its line: right of it, or left where the right
   // would leave the plot. One that would meet an earlier label or a note there (frames close
   // in time on a long axis) goes down a row, so that no two overprint.
   std::vector<RectMm> taken;
-  for (const Item& item : out.items) {
-    if (const auto* t = std::get_if<Text>(&item.shape); t && area.intersects(text_box(*t, metrics)))
-      taken.push_back(text_box(*t, metrics).inflated(0.3 * st.gap_mm));
+  for (const DisplayList* list : {&out, &levels}) {
+    for (const Item& item : list->items) {
+      if (const auto* t = std::get_if<Text>(&item.shape);
+          t && area.intersects(text_box(*t, metrics)))
+        taken.push_back(text_box(*t, metrics).inflated(0.3 * st.gap_mm));
+    }
   }
   for (const auto& [t, label] : spec.keyframes) {
     const double x = px(t);
@@ -236,6 +242,7 @@ DisplayList draw_plot(const PlotSpec& spec, double width_mm, double height_mm, c
     taken.push_back(text_box(chosen, metrics).inflated(0.3 * st.gap_mm));
     out.add(Layer::Text, std::string("plot:keyframe-label:") + label, chosen);
   }
+  for (Item& item : levels.items) out.items.push_back(std::move(item));
   // Series, clipped to the plot area and thinned to the output resolution.
   double legend_x = width_mm - pad;
   for (auto it = spec.series.rbegin(); it != spec.series.rend(); ++it) {
