@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <cmath>
 #include <iostream>
 
 #include "app.hpp"
@@ -54,6 +55,13 @@ int run_animate(const AnimateOptions& o) {
   s.output_dir = o.output_dir;
   s.fps = o.fps;
   s.every_s = o.speed ? *o.speed / o.fps : o.every_s.value_or(5.0);
+  // The spacing --speed gives is checked as --speed: the user never typed an --every.
+  if (o.speed && !(s.every_s >= 0.1 && std::isfinite(s.every_s))) {
+    throw InputError(
+        fmt::format("--speed {:g}: at --fps {} it is a frame every {:g} s; it must be "
+                    "at least 0.1 s (one control period), so --speed at least {:g}",
+                    *o.speed, o.fps, s.every_s, 0.1 * o.fps));
+  }
   s.size = anim::parse_frame_size(o.size, "--size");
   s.player_size = anim::parse_frame_size(o.player_size, "--player-size");
   s.formats = pipeline::parse_replay_formats(o.formats);

@@ -203,6 +203,7 @@ std::string describe(const std::vector<Placed>& placed) {
            ": DCPA " + rounded_text(p.intent.dcpa_m) + " m at TCPA " +
            rounded_text(p.intent.tcpa_s) + " s";
   }
+  if (out.empty()) return "No targets: the own ship sails alone.";
   return out + " if nobody manoeuvred.";
 }
 
@@ -251,7 +252,9 @@ std::vector<GeneratedScenario> generate_encounters(const GeneratorSpec& spec) {
     }
     s.duration_s = spec.duration_s > 0.0 ? spec.duration_s : std::ceil(latest + spec.after_cpa_s);
     s.title = "Generated encounter " + three_digits(index + 1) + ": " +
-              (types.empty() ? std::string("static hazards") : types);
+              (!types.empty() ? types
+               : hazards > 0  ? std::string("static hazards")
+                              : std::string("no targets"));
     s.description = describe(placed);
     s.source = "vochart generate, spec '" + spec.name + "', seed " + std::to_string(spec.seed);
     g.scenario = std::move(s);

@@ -142,6 +142,8 @@ GeneratorSpec load_generator_spec_text(std::string_view text, const std::string&
   g.name = r.text_or("name", g.name);
   r.require(file_name_safe(g.name), "name",
             "letters, digits, '.', '-' and '_' only, not starting with '.' (it names files)");
+  // Files are <name>-NNN.yaml; a scenario's output folder keeps 100 characters of its name.
+  r.require(g.name.size() <= 100, "name", "at most 100 characters (it names files)");
   g.seed = r.whole_or("seed", g.seed);
   const unsigned long long count = r.whole_or("count", g.count);
   r.require(count >= 1 && count <= 10000, "count", "must be from 1 to 10000");

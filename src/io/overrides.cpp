@@ -110,13 +110,15 @@ void apply_overrides(YAML::Node& root, const std::vector<SetOverride>& overrides
 
 const SetOverride* override_for(const std::vector<SetOverride>& overrides,
                                 const std::string& key_path) {
-  // The last override that set this key or one of its parents wins, as it does when applied.
+  // The last override that set this key or one of its parents wins, as it does when applied;
+  // an override below the key made it (an unknown block that `--set a.b=1` adds is its fault).
+  const auto below = [](const std::string& path, const std::string& parent) {
+    return path.size() > parent.size() && path.compare(0, parent.size(), parent) == 0 &&
+           (path[parent.size()] == '.' || path[parent.size()] == '[');
+  };
   for (auto it = overrides.rbegin(); it != overrides.rend(); ++it) {
     const std::string& p = it->path;
-    if (key_path == p || (key_path.size() > p.size() && key_path.compare(0, p.size(), p) == 0 &&
-                          (key_path[p.size()] == '.' || key_path[p.size()] == '['))) {
-      return &*it;
-    }
+    if (key_path == p || below(key_path, p) || below(p, key_path)) return &*it;
   }
   return nullptr;
 }

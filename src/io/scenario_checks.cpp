@@ -37,8 +37,12 @@ std::string limit_text(const char* name, double value, const char* unit) {
 void require_at_most(const YamlReader& r, const char* key, double value, double limit,
                      const char* name, const char* unit) {
   if (std::abs(value) <= limit) return;
+  // Six digits may round a value just over the limit to the limit ("1e+06 is over 1e+06"): then
+  // all the digits it takes to tell them apart.
+  std::string shown = fmt::format("{:g}", value);
+  if (shown == fmt::format("{:g}", std::copysign(limit, value))) shown = fmt::format("{}", value);
   const std::string message =
-      fmt::format("{:g}{}{} is {}", value, *unit ? " " : "", unit, limit_text(name, limit, unit));
+      fmt::format("{}{}{} is {}", shown, *unit ? " " : "", unit, limit_text(name, limit, unit));
   fail_first({{r, key}}, message);
 }
 

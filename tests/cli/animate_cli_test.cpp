@@ -97,6 +97,14 @@ TEST_CASE("animate refuses bad options with one error line and exit code 2", "[c
   }
   const Run webp = run_vochart("animate " + scenario + " --format webp", dir);
   CHECK(webp.err.find("apng") != std::string::npos);
+  // A spacing from --speed is blamed on --speed, which the user typed.
+  for (const char* speed : {"-1", "0", "0.5"}) {
+    const Run r = run_vochart("animate " + scenario + " --speed " + speed + " -o out", dir);
+    INFO(r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.rfind(std::string("vochart: error: --speed ") + speed + ": at --fps 10", 0) == 0);
+    CHECK(r.err.find("--every") == std::string::npos);
+  }
   fs::remove_all(dir);
 }
 

@@ -104,6 +104,10 @@ TEST_CASE("mistakes in a generator spec are located by line, column and key",
   CHECK(e.key() == "count");
   e = error_of(spec_with("name: study", "name: ../up"));
   CHECK(e.key() == "name");
+  e = error_of(spec_with("name: study", "name: " + std::string(101, 'a')));
+  CHECK(e.key() == "name");
+  CHECK_THAT(e.message(), Contains("at most 100 characters"));
+  CHECK_NOTHROW(load(spec_with("name: study", "name: " + std::string(100, 'a'))));
   e = error_of(spec_with("after_cpa_s: 400", "after_cpa: 400"));
   CHECK(e.key() == "after_cpa");
   CHECK(e.line() == 15);

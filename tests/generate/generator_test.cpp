@@ -119,6 +119,23 @@ TEST_CASE(
   for (std::size_t n : per_type) CHECK(n >= 20);  // every type, and hazards, many times
 }
 
+TEST_CASE("a scenario without targets says so in its title and description", "[generate]") {
+  GeneratorSpec spec = every_type_spec(2, 9);
+  spec.min_targets = spec.max_targets = 0;
+  spec.duration_s = 600.0;
+  for (const std::size_t hazards : {0, 1}) {
+    spec.min_static = spec.max_static = hazards;
+    for (const GeneratedScenario& g : generate_encounters(spec)) {
+      INFO(g.scenario.title << " / " << g.scenario.description);
+      CHECK(g.scenario.targets.size() == hazards);
+      CHECK_THAT(g.scenario.title,
+                 Catch::Matchers::EndsWith(hazards == 0 ? ": no targets" : ": static hazards"));
+      CHECK(g.scenario.description.front() != ' ');
+      if (hazards == 0) CHECK(g.scenario.description == "No targets: the own ship sails alone.");
+    }
+  }
+}
+
 TEST_CASE("types are given in turn and counts stay within the spec", "[generate]") {
   GeneratorSpec spec = every_type_spec(30, 9);
   spec.types = {EncounterType::CrossingStandOn, EncounterType::OvertakenStandOn};

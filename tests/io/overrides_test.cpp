@@ -119,6 +119,9 @@ TEST_CASE("a bad override is refused with the option named, not a line of the fi
   CHECK_THAT(error_of({"avoidance.polcy=3"}),
              Contains("--set avoidance.polcy=3: key 'avoidance.polcy': unknown key"));
   CHECK_THAT(error_of({"avoidance.policy=nonsense"}), Contains("unknown policy 'nonsense'"));
+  // A block the override adds is its fault too, at the key of the block.
+  CHECK_THAT(error_of({"newblock.sub.key=1"}),
+             StartsWith("base.yaml: --set newblock.sub.key=1: key 'newblock': unknown key"));
   CHECK_THAT(error_of({"targets[2].speed_mps=3"}),
              Contains("--set targets[2].speed_mps=3: there is no targets[2] (the scenario has 2)"));
   CHECK_THAT(error_of({"duration_s=[1, 2"}), Contains("the value is not YAML"));

@@ -82,6 +82,9 @@ TEST_CASE("an output interval that is not a whole multiple of at least one perio
   // A control period shorter than the step rounds to 0 steps.
   check_refusal({valid_plus("integration_step_s: 0.1\ncontrol_period_s: 0.01"), "control_period_s",
                  4, "whole multiple"});
+  // A value just over a limit is written with the digits that tell it from the limit.
+  check_refusal({valid_plus("safety_radius_m: 100000.5"), "safety_radius_m", 3,
+                 "100000.5 m is over the limit kMaxRadiusM = 100000 m"});
   // The message names both periods the way round they are, whichever key the file has.
   check_refusal({valid_plus("control_period_s: 0.03"), "control_period_s", 3,
                  "output_interval_s (1 s) must be a whole multiple (1, 2, 3, …) of "
