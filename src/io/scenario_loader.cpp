@@ -274,7 +274,7 @@ Scenario load_scenario_text(std::string_view text, const std::string& file_label
   if (text.size() > kMaxScenarioFileBytes) check_scenario_text(text, file_label);
   Scenario s;
   try {
-    s = read_scenario(YAML::Load(std::string(text)), file_label, overrides);
+    s = read_scenario(load_one_document(text, file_label), file_label, overrides);
   } catch (const YAML::ParserException& e) {
     throw ScenarioError(file_label, e.mark.line + 1, e.mark.column + 1, "",
                         "YAML syntax: " + e.msg);

@@ -198,10 +198,24 @@ double YamlReader::one_of(const char* key, const char* alt_key, double alt_scale
   return a ? number(key) : number(alt_key) * alt_scale;
 }
 
+YAML::Node load_one_document(std::string_view text, const std::string& file_label) {
+  // yaml-cpp's Load reads the first document and drops the rest without a word: a file that
+  // holds two (a second scenario after `---`) must not run as the first alone.
+  std::vector<YAML::Node> documents = YAML::LoadAll(std::string(text));
+  for (std::size_t k = 1; k < documents.size(); ++k) {
+    const YAML::Node& extra = documents[k];
+    if (!extra.IsDefined() || extra.IsNull()) continue;  // a trailing `---`
+    const YAML::Mark mark = extra.Mark();
+    throw ScenarioError(file_label, mark.line + 1, mark.column + 1, "",
+                        "a second YAML document: a file holds one (split it into files)");
+  }
+  return documents.empty() ? YAML::Node() : documents.front();
+}
+
 YAML::Node parse_yaml_document(std::string_view text, const std::string& file_label) {
   YAML::Node root;
   try {
-    root = YAML::Load(std::string(text));
+    root = load_one_document(text, file_label);
   } catch (const YAML::ParserException& e) {
     throw ScenarioError(file_label, e.mark.line + 1, e.mark.column + 1, "",
                         "YAML syntax: " + e.msg);

@@ -76,4 +76,8 @@ class YamlReader {
 /// of a syntax error, or for an empty file.
 YAML::Node parse_yaml_document(std::string_view text, const std::string& file_label);
 
+/// The file's one YAML document (undefined when it has none); ScenarioError at a second one.
+/// yaml-cpp's ParserException passes through.
+YAML::Node load_one_document(std::string_view text, const std::string& file_label);
+
 }  // namespace vochart::io

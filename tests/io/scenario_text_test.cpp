@@ -158,3 +158,14 @@ TEST_CASE("the loader turns every yaml-cpp failure into a located scenario error
     CHECK_THROWS_AS(io::load_scenario_text(text, "bad.yaml"), ScenarioError);
   }
 }
+
+TEST_CASE("a file of two YAML documents is refused at the second, a trailing --- is not",
+          "[io][text][errors]") {
+  const std::string one = kValid;
+  const ScenarioError e = error_of(one + "---\n" + one);
+  const auto lines = static_cast<int>(std::count(one.begin(), one.end(), '\n'));
+  CHECK(e.line() == lines + 2);
+  CHECK_THAT(e.what(), Contains("a second YAML document"));
+  CHECK_NOTHROW(io::load_scenario_text(one + "---\n", "ok.yaml"));
+  CHECK_NOTHROW(io::load_scenario_text("---\n" + one, "ok.yaml"));
+}
