@@ -99,26 +99,19 @@ void BM_ProcessReportScenario1(benchmark::State& state) {
 
 double fastest(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
 
-BENCHMARK(BM_ProcessDefaultJob)
-    ->ArgName("pause_s")
-    ->Arg(1)
-    ->Arg(6)
-    ->Iterations(1)
-    ->Repetitions(5)
-    ->ComputeStatistics("min", fastest)
-    ->ReportAggregatesOnly()
-    ->UseManualTime()
-    ->Unit(benchmark::kSecond);
+// Five runs each, right after the last and after a pause; the median and the fastest reported.
+void five_runs(benchmark::internal::Benchmark* b) {
+  b->ArgName("pause_s")
+      ->Arg(1)
+      ->Arg(6)
+      ->Iterations(1)
+      ->Repetitions(5)
+      ->ComputeStatistics("min", fastest)
+      ->ReportAggregatesOnly()
+      ->UseManualTime();
+}
 
-BENCHMARK(BM_ProcessReportScenario1)
-    ->ArgName("pause_s")
-    ->Arg(1)
-    ->Arg(6)
-    ->Iterations(1)
-    ->Repetitions(5)
-    ->ComputeStatistics("min", fastest)
-    ->ReportAggregatesOnly()
-    ->UseManualTime()
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ProcessDefaultJob)->Apply(five_runs)->Unit(benchmark::kSecond);
+BENCHMARK(BM_ProcessReportScenario1)->Apply(five_runs)->Unit(benchmark::kMillisecond);
 
 }  // namespace

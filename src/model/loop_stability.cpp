@@ -99,7 +99,12 @@ double closed_loop_spectral_radius(const ShipModel& model, double step_s, int st
   return closed_loop_radius(phi, gamma, pid_increments(model.autopilot));
 }
 
-int largest_stable_steps_per_control(const ShipModel& model, double step_s, int max_steps) {
+namespace {
+
+// Calls visit(n, ρ) for n = 1 … max_steps, ρ the closed loop's spectral radius at a control
+// period of n steps, until visit returns false; returns that n (max_steps + 1 when it never did).
+template <class Visit>
+int walk_control_periods(const ShipModel& model, double step_s, int max_steps, Visit visit) {
   const StepMap step = rk4_step_map(model.dynamics, step_s);
   const std::array<double, 3> c = pid_increments(model.autopilot);
   Matrix3 phi = Matrix3::Identity();
@@ -107,23 +112,27 @@ int largest_stable_steps_per_control(const ShipModel& model, double step_s, int 
   for (int n = 1; n <= max_steps; ++n) {
     gamma = step.m * gamma + step.g;
     phi = step.m * phi;
-    if (!(closed_loop_radius(phi, gamma, c) < 1.0)) return n - 1;
+    if (!visit(n, closed_loop_radius(phi, gamma, c))) return n;
   }
-  return max_steps;
+  return max_steps + 1;
+}
+
+}  // namespace
+
+int largest_stable_steps_per_control(const ShipModel& model, double step_s, int max_steps) {
+  return walk_control_periods(model, step_s, max_steps,
+                              [](int, double radius) { return radius < 1.0; }) -
+         1;
 }
 
 int smallest_stable_steps_above(const ShipModel& model, double step_s, int steps, int max_steps) {
-  const StepMap step = rk4_step_map(model.dynamics, step_s);
-  const std::array<double, 3> c = pid_increments(model.autopilot);
-  Matrix3 phi = Matrix3::Identity();
-  Vector3 gamma = Vector3::Zero();
-  for (int n = 1; n <= max_steps; ++n) {
-    gamma = step.m * gamma + step.g;
-    phi = step.m * phi;
-    if (!phi.allFinite() || !gamma.allFinite()) return 0;
-    if (n > steps && closed_loop_radius(phi, gamma, c) < 1.0) return n;
-  }
-  return 0;
+  int found = 0;
+  walk_control_periods(model, step_s, max_steps, [&](int n, double radius) {
+    if (n > steps && radius < 1.0) found = n;
+    // Once the numbers overflow they stay so: no longer period is stable either.
+    return found == 0 && std::isfinite(radius);
+  });
+  return found;
 }
 
 }  // namespace vochart
