@@ -127,6 +127,32 @@ void draw_collision_cones(const FrameContext& c) {
   }
 }
 
+namespace {
+
+// A target passing near R lies under the rose where the chart's scale makes R about the rose's
+// radius (the closest approach in the chart of a long encounter): its symbol is drawn again over
+// the rose, so that the frame of the pass shows the ship. The rose spans [inner, outer] mm from
+// the own ship.
+void redraw_targets_over_rose(const FrameContext& c, PointMm at, double inner, double outer) {
+  const std::string symbol_role = c.prefix + "target:";
+  const std::size_t count = c.out.items.size();
+  for (std::size_t k = 0; k < count; ++k) {
+    if (c.out.items[k].layer != Layer::Targets || c.out.items[k].role.rfind(symbol_role, 0) != 0)
+      continue;
+    const Item item = c.out.items[k];  // a copy: adding may move the items
+    const RectMm box = shape_bounds(item.shape, c.metrics);
+    const double near_x = std::clamp(at.x_mm, box.x_mm, box.right_mm()) - at.x_mm;
+    const double near_y = std::clamp(at.y_mm, box.y_mm, box.bottom_mm()) - at.y_mm;
+    const double far_x = std::max(std::abs(box.x_mm - at.x_mm), std::abs(box.right_mm() - at.x_mm));
+    const double far_y =
+        std::max(std::abs(box.y_mm - at.y_mm), std::abs(box.bottom_mm() - at.y_mm));
+    if (std::hypot(near_x, near_y) > outer || std::hypot(far_x, far_y) < inner) continue;
+    c.add(Layer::Rings, "target-over-rose:" + item.role.substr(symbol_role.size()), item.shape);
+  }
+}
+
+}  // namespace
+
 void draw_course_rose(const FrameContext& c) {
   const ChartStyle& st = c.style;
   const Decision& dec = c.now.decision;
@@ -172,6 +198,8 @@ void draw_course_rose(const FrameContext& c) {
              true,
              stroke(st.mariner, st.thin_mm),
              fill(st.mariner)});
+  redraw_targets_over_rose(c, at, r - st.rose_band_mm,
+                           r + st.rose_band_mm / 2 + 2.4 * st.time_mark_mm);
 }
 
 }  // namespace vochart::chart::detail
