@@ -3,7 +3,7 @@
 // way back to the route.
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <regex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,7 +45,18 @@ std::vector<SimResult> runs() {
 }  // namespace
 
 TEST_CASE("a 'clear of' caption states the closest distance reached by its frame") {
-  const std::regex closest(R"(clear of \S+ \(closest (\d+) m\))");
+  // "… clear of TS1 (closest 1234 m) …" read back with find (std::regex trips GCC 12's
+  // maybe-uninitialized warning in the sanitizer build).
+  const auto stated_of = [](const std::string& caption) -> std::optional<double> {
+    const std::size_t clear = caption.find("clear of ");
+    const std::size_t open = caption.find(" (closest ", clear);
+    if (clear == std::string::npos || open == std::string::npos) return std::nullopt;
+    const std::size_t digits = open + 10, end = caption.find(" m)", digits);
+    if (end == std::string::npos || end == digits) return std::nullopt;
+    const std::string number = caption.substr(digits, end - digits);
+    if (number.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+    return std::stod(number);
+  };
   int frames = 0, closer_later = 0;
   for (const SimResult& r : runs()) {
     for (const KeyFrame& k : r.keyframes) {
@@ -53,9 +64,9 @@ TEST_CASE("a 'clear of' caption states the closest distance reached by its frame
       const std::string caption = report::keyframe_caption(r, k);
       INFO(r.scenario.name << " (" << static_cast<int>(r.scenario.avoidance.policy) << ") frame "
                            << k.label << ": " << caption);
-      std::smatch m;
-      REQUIRE(std::regex_search(caption, m, closest));
-      const double stated = std::stod(m[1].str());
+      const std::optional<double> read = stated_of(caption);
+      REQUIRE(read);
+      const double stated = *read;
       // The oracle: the least range at the recorded instants up to the frame. The caption may be
       // rounded; between instants the distance dips by at most the closing speed times Δc.
       const std::size_t i = *k.target;
