@@ -69,14 +69,24 @@ struct Row {
 std::string fitted(const TextMetrics& metrics, const std::string& text, double size_mm, bool bold,
                    double room_mm) {
   if (metrics.width_mm(text, size_mm, bold) <= room_mm) return text;
-  std::string cut = text;
-  while (!cut.empty()) {
-    // Drop the last UTF-8 character: its continuation bytes, then its lead byte.
-    while (!cut.empty() && (static_cast<unsigned char>(cut.back()) & 0xC0) == 0x80) cut.pop_back();
-    if (!cut.empty()) cut.pop_back();
-    if (metrics.width_mm(cut + "…", size_mm, bold) <= room_mm) break;
+  // The longest prefix of whole UTF-8 characters that fits with the ellipsis (widths grow with
+  // the prefix: a binary search over the characters' starts).
+  std::vector<std::size_t> starts;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) starts.push_back(i);
   }
-  return cut + "…";
+  const auto fits = [&](std::size_t chars) {
+    return metrics.width_mm(text.substr(0, starts[chars]) + "…", size_mm, bold) <= room_mm;
+  };
+  std::size_t lo = 0, hi = starts.size() - 1;  // fits(lo) or lo = 0; !fits(hi + 1) (the whole)
+  while (lo < hi) {
+    const std::size_t mid = (lo + hi + 1) / 2;
+    if (fits(mid))
+      lo = mid;
+    else
+      hi = mid - 1;
+  }
+  return text.substr(0, starts[lo]) + "…";
 }
 
 }  // namespace
