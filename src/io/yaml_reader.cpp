@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 
 #include "overrides_apply.hpp"
@@ -198,18 +199,52 @@ double YamlReader::one_of(const char* key, const char* alt_key, double alt_scale
   return a ? number(key) : number(alt_key) * alt_scale;
 }
 
+namespace {
+
+// Whether `line` is a document marker ("---" or "...", alone or before a space) and, if so, what
+// follows it on the line.
+std::optional<std::string_view> after_marker(std::string_view line) {
+  if (line.size() < 3 || (line.substr(0, 3) != "---" && line.substr(0, 3) != "...")) return {};
+  if (line.size() > 3 && line[3] != ' ' && line[3] != '\t' && line[3] != '\r') return {};
+  return line.substr(3);
+}
+
+// Whether a line holds YAML content: not blank, not only a comment.
+bool has_content(std::string_view line) {
+  const std::size_t first = line.find_first_not_of(" \t\r");
+  return first != std::string_view::npos && line[first] != '#';
+}
+
+}  // namespace
+
 YAML::Node load_one_document(std::string_view text, const std::string& file_label) {
   // yaml-cpp's Load reads the first document and drops the rest without a word: a file that
-  // holds two (a second scenario after `---`) must not run as the first alone.
-  std::vector<YAML::Node> documents = YAML::LoadAll(std::string(text));
-  for (std::size_t k = 1; k < documents.size(); ++k) {
-    const YAML::Node& extra = documents[k];
-    if (!extra.IsDefined() || extra.IsNull()) continue;  // a trailing `---`
-    const YAML::Mark mark = extra.Mark();
-    throw ScenarioError(file_label, mark.line + 1, mark.column + 1, "",
-                        "a second YAML document: a file holds one (split it into files)");
+  // holds two (a second scenario after `---`) must not run as the first alone. Found in the
+  // text, by the markers at the start of a line: LoadAll can loop for ever on a malformed file.
+  bool content = false, ended = false;
+  std::size_t line_no = 0;
+  for (std::size_t at = 0; at < text.size(); ++line_no) {
+    const std::size_t end = std::min(text.find('\n', at), text.size());
+    const std::string_view line = text.substr(at, end - at);
+    at = end + 1;
+    if (const auto rest = after_marker(line)) {
+      if (has_content(*rest) && (content || ended)) {
+        throw ScenarioError(file_label, static_cast<int>(line_no) + 1, 1, "",
+                            "a second YAML document: a file holds one (split it into files)");
+      }
+      ended = ended || content;  // a marker after content ends the first document
+      content = content || has_content(*rest);
+      continue;
+    }
+    if (line.rfind('%', 0) == 0) continue;  // a directive
+    if (!has_content(line)) continue;
+    if (ended) {
+      throw ScenarioError(file_label, static_cast<int>(line_no) + 1, 1, "",
+                          "a second YAML document: a file holds one (split it into files)");
+    }
+    content = true;
   }
-  return documents.empty() ? YAML::Node() : documents.front();
+  return YAML::Load(std::string(text));
 }
 
 YAML::Node parse_yaml_document(std::string_view text, const std::string& file_label) {

@@ -168,4 +168,11 @@ TEST_CASE("a file of two YAML documents is refused at the second, a trailing ---
   CHECK_THAT(e.what(), Contains("a second YAML document"));
   CHECK_NOTHROW(io::load_scenario_text(one + "---\n", "ok.yaml"));
   CHECK_NOTHROW(io::load_scenario_text("---\n" + one, "ok.yaml"));
+  CHECK_NOTHROW(io::load_scenario_text("# a comment\n---\n" + one + "...\n# the end\n", "ok.yaml"));
+  // After an end marker, or on the marker's own line.
+  CHECK(error_of(one + "...\nname: b\n").line() == lines + 2);
+  CHECK(error_of(one + "--- {name: b}\n").line() == lines + 1);
+  // A malformed file is read once: yaml-cpp's LoadAll looped for ever on it (a fuzzer's find,
+  // tests/fuzz/regressions/loadall-loop.yaml).
+  CHECK_THROWS_AS(io::load_scenario_text("a: 1\n, b)\n# c: d\n", "bad.yaml"), ScenarioError);
 }
