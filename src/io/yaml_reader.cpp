@@ -222,7 +222,8 @@ YAML::Node load_one_document(std::string_view text, const std::string& file_labe
   // holds two (a second scenario after `---`) must not run as the first alone. Found in the
   // text, by the markers at the start of a line: LoadAll can loop for ever on a malformed file.
   bool content = false, ended = false;
-  std::size_t line_no = 0;
+  std::size_t line_no = 0, first_content = 0, content_lines = 0;
+  bool null_literal = false;  // the only content is `null` or `~`: a null document, not an error
   for (std::size_t at = 0; at < text.size(); ++line_no) {
     const std::size_t end = std::min(text.find('\n', at), text.size());
     const std::string_view line = text.substr(at, end - at);
@@ -242,9 +243,24 @@ YAML::Node load_one_document(std::string_view text, const std::string& file_labe
       throw ScenarioError(file_label, static_cast<int>(line_no) + 1, 1, "",
                           "a second YAML document: a file holds one (split it into files)");
     }
+    if (!content) {
+      first_content = line_no + 1;
+      const std::string_view bare = line.substr(0, line.find(" #"));
+      const std::size_t from = bare.find_first_not_of(" \t"), to = bare.find_last_not_of(" \t\r");
+      const std::string_view word = bare.substr(from, to + 1 - from);
+      null_literal = word == "null" || word == "Null" || word == "NULL" || word == "~";
+    }
+    ++content_lines;
     content = true;
   }
-  return YAML::Load(std::string(text));
+  YAML::Node root = YAML::Load(std::string(text));
+  // yaml-cpp reads a file whose first content it cannot parse (a line that begins with ',') as
+  // no document at all: that is a syntax error there, not an empty file.
+  if (content && (!root.IsDefined() || root.IsNull()) && !(content_lines == 1 && null_literal)) {
+    throw ScenarioError(file_label, static_cast<int>(first_content), 1, "",
+                        "YAML syntax: no document could be read from this line on");
+  }
+  return root;
 }
 
 YAML::Node parse_yaml_document(std::string_view text, const std::string& file_label) {

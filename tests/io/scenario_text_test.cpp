@@ -175,4 +175,9 @@ TEST_CASE("a file of two YAML documents is refused at the second, a trailing ---
   // A malformed file is read once: yaml-cpp's LoadAll looped for ever on it (a fuzzer's find,
   // tests/fuzz/regressions/loadall-loop.yaml).
   CHECK_THROWS_AS(io::load_scenario_text("a: 1\n, b)\n# c: d\n", "bad.yaml"), ScenarioError);
+  // A first line yaml-cpp cannot begin a document with is a syntax error there, not an empty file.
+  const ScenarioError comma = error_of("# a comment\n, TCPA 1800 s).\n" + one);
+  CHECK(comma.line() == 2);
+  CHECK_THAT(comma.what(), Contains("YAML syntax: no document could be read"));
+  CHECK_THAT(error_of("null\n").what(), Contains("the file is empty"));
 }
