@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "frame_parts.hpp"
+#include "label_placer.hpp"
 #include "page_geometry.hpp"
 #include "vochart/core/angles.hpp"
 
@@ -141,12 +142,10 @@ void redraw_targets_over_rose(const FrameContext& c, PointMm at, double inner, d
       continue;
     const Item item = c.out.items[k];  // a copy: adding may move the items
     const RectMm box = shape_bounds(item.shape, c.metrics);
-    const double near_x = std::clamp(at.x_mm, box.x_mm, box.right_mm()) - at.x_mm;
-    const double near_y = std::clamp(at.y_mm, box.y_mm, box.bottom_mm()) - at.y_mm;
     const double far_x = std::max(std::abs(box.x_mm - at.x_mm), std::abs(box.right_mm() - at.x_mm));
     const double far_y =
         std::max(std::abs(box.y_mm - at.y_mm), std::abs(box.bottom_mm() - at.y_mm));
-    if (std::hypot(near_x, near_y) > outer || std::hypot(far_x, far_y) < inner) continue;
+    if (distance_to_box_mm(at, box) > outer || std::hypot(far_x, far_y) < inner) continue;
     c.add(Layer::Rings, "target-over-rose:" + item.role.substr(symbol_role.size()), item.shape);
   }
 }

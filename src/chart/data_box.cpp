@@ -64,31 +64,6 @@ struct Row {
   std::string note_role;
 };
 
-// `text` cut to `room_mm` at most, at a character, ending with "…": the box keeps its columns
-// for the numbers whatever the scenario calls its ships.
-std::string fitted(const TextMetrics& metrics, const std::string& text, double size_mm, bool bold,
-                   double room_mm) {
-  if (metrics.width_mm(text, size_mm, bold) <= room_mm) return text;
-  // The longest prefix of whole UTF-8 characters that fits with the ellipsis (widths grow with
-  // the prefix: a binary search over the characters' starts).
-  std::vector<std::size_t> starts;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) starts.push_back(i);
-  }
-  const auto fits = [&](std::size_t chars) {
-    return metrics.width_mm(text.substr(0, starts[chars]) + "…", size_mm, bold) <= room_mm;
-  };
-  std::size_t lo = 0, hi = starts.size() - 1;  // fits(lo) or lo = 0; !fits(hi + 1) (the whole)
-  while (lo < hi) {
-    const std::size_t mid = (lo + hi + 1) / 2;
-    if (fits(mid))
-      lo = mid;
-    else
-      hi = mid - 1;
-  }
-  return text.substr(0, starts[lo]) + "…";
-}
-
 }  // namespace
 
 void draw_data_box(const FrameContext& c, const RectMm& box) {
@@ -152,7 +127,7 @@ void draw_data_box(const FrameContext& c, const RectMm& box) {
   for (const TargetSpec& t : c.result.scenario.targets)
     name_w = std::max(name_w, std::min(name_room, width(t.name, true)));
   for (Row& r : rows) {
-    if (r.bold) r.name = fitted(c.metrics, r.name, st.text_mm, true, name_w);
+    if (r.bold) r.name = fitted_text(c.metrics, r.name, st.text_mm, true, name_w);
   }
   name_w += name_gap;
   // A first value without a label ("t   1 h 00 min 00 s") may reach into the name column.

@@ -50,14 +50,7 @@ std::string tick_label(double v, double step) {
 
 // Labels longer than `max_mm` are cut with an ellipsis.
 std::string fitted(const std::string& s, double size_mm, double max_mm) {
-  const TextMetrics& m = default_text_metrics();
-  if (m.width_mm(s, size_mm, false) <= max_mm) return s;
-  std::string cut = s;
-  while (!cut.empty() && m.width_mm(cut + "…", size_mm, false) > max_mm) {
-    cut.pop_back();
-    while (!cut.empty() && (static_cast<unsigned char>(cut.back()) & 0xC0) == 0x80) cut.pop_back();
-  }
-  return cut + "…";
+  return fitted_text(default_text_metrics(), s, size_mm, false, max_mm);
 }
 
 // Axes box with a horizontal value axis (ticks, grid, label under it).

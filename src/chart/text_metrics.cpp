@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <string>
+#include <vector>
 
 namespace vochart::chart {
 
@@ -109,6 +111,29 @@ PointMm text_origin(const Text& text, double width_mm) {
       break;
   }
   return {x, y};
+}
+
+std::string fitted_text(const TextMetrics& metrics, const std::string& text, double size_mm,
+                        bool bold, double room_mm) {
+  if (metrics.width_mm(text, size_mm, bold) <= room_mm) return text;
+  // Widths grow with the prefix: a binary search over the characters' starts (a name of
+  // thousands of characters would take a width per character cut).
+  std::vector<std::size_t> starts;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) starts.push_back(i);
+  }
+  const auto fits = [&](std::size_t chars) {
+    return metrics.width_mm(text.substr(0, starts[chars]) + "…", size_mm, bold) <= room_mm;
+  };
+  std::size_t lo = 0, hi = starts.size() - 1;  // the whole text does not fit
+  while (lo < hi) {
+    const std::size_t mid = (lo + hi + 1) / 2;
+    if (fits(mid))
+      lo = mid;
+    else
+      hi = mid - 1;
+  }
+  return text.substr(0, starts[lo]) + "…";
 }
 
 RectMm text_box(const Text& text, const TextMetrics& metrics) {

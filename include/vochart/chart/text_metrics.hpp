@@ -4,6 +4,7 @@
 // The default metrics are DejaVu Sans' advance widths (the one font the charts use, installed by
 // scripts/setup.sh), unhinted; a backend may supply its own measurement through the interface.
 
+#include <string>
 #include <string_view>
 
 #include "vochart/chart/display_list.hpp"
@@ -31,6 +32,11 @@ class DejaVuSansMetrics final : public TextMetrics {
 
 /// The metrics the builders use unless told otherwise.
 const TextMetrics& default_text_metrics();
+
+/// `text` at most `room_mm` wide: itself when it fits, else its longest prefix of whole UTF-8
+/// characters that fits with "…" after it.
+std::string fitted_text(const TextMetrics& metrics, const std::string& text, double size_mm,
+                        bool bold, double room_mm);
 
 /// The box a text occupies on the page: from ascender to descender, advance width wide, placed by
 /// its anchor; with a backing, the padded backing box.

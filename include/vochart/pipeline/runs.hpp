@@ -84,7 +84,9 @@ struct ScenarioReport {
 void require_report_folders(std::span<const ScenarioInput> inputs, const ReportSettings& settings);
 
 /// One self-contained page with every figure and data file beside it, in output_dir/<name>/,
-/// replacing the folder there only when all of it is written (require_report_folders first).
+/// replacing the folder there only when all of it is written. It checks its own folder as
+/// require_report_folders does; a caller of several calls that first, so none is written when
+/// one would be refused.
 ScenarioReport report_scenario(const ScenarioInput& input, const ReportSettings& settings,
                                const report::Templates& templates);
 
